@@ -1,0 +1,12 @@
+# One target per backend, named after its key; the registry links them all.
+add_library(sphereflake_skiparray STATIC skiparray/skiparray.cpp)
+add_library(sphereflake_skiparray_2005 STATIC skiparray-2005/skiparray_2005.cpp)
+add_library(sphereflake_bruteforce STATIC bruteforce/bruteforce.cpp)
+foreach(backend skiparray skiparray_2005 bruteforce)
+    target_link_libraries(sphereflake_${backend} PUBLIC sphereflake::core)
+endforeach()
+
+add_library(sphereflake_backends STATIC registry.cpp)
+add_library(sphereflake::backends ALIAS sphereflake_backends)
+target_link_libraries(sphereflake_backends PUBLIC
+    sphereflake_skiparray sphereflake_skiparray_2005 sphereflake_bruteforce)

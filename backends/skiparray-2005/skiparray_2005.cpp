@@ -1,0 +1,78 @@
+#include "backends/skiparray-2005/skiparray_2005.h"
+
+#include "core/flake.h"
+#include "core/sphere_test_2005.h"
+
+namespace sphereflake {
+
+std::uint64_t SkipArray2005::estimate_bytes(int level) {
+    return flake_sphere_count(level) * sizeof(SkipNode2005);
+}
+
+BuildStats SkipArray2005::build_structure(int level) {
+    const FlakeLayout layout(level);
+    count_ = layout.sphere_count();
+    // Raw storage, as in 2005: every slot is written exactly once by the generator.
+    nodes_.reset(new SkipNode2005[count_]);
+    SkipNode2005* nodes = nodes_.get();
+    generate_flake(layout, [&](const FlakeNode& n) {
+        nodes[n.index] = SkipNode2005{n.center, 2.0 * n.radius, n.center, n.radius,
+                                      layout.depth(n.depth).skip_2005};
+    });
+    return {0, estimate_bytes(level), count_, count_};
+}
+
+// The 2005 walk. A bound is skipped when the ray's segment (tnear, closest) misses it. 2005
+// wrote this as "bound t >= closest", with t the entry distance or, from inside, the exit
+// distance; for its own rays (primary rays from outside every bound, shadow rays with no
+// closest hit) the two rules agree to the bit, and for rays that start inside a bound with a
+// hit already found this one is correct where the 2005 one is not.
+template <bool AnyHit>
+std::uint32_t SkipArray2005::walk(const Ray& ray, double& closest) const {
+    std::uint32_t found = kNoSphere;
+    const SkipNode2005* nodes = nodes_.get();
+    std::uint64_t i = 0;
+    while (i < count_) {
+        const SkipNode2005& node = nodes[i];
+        const Roots2005 bound =
+            sphere_roots_2005(ray.origin, ray.direction, node.bound_center, node.bound_radius);
+        if (!bound.valid || bound.t2 < ray.tnear || !(bound.t1 < closest)) {
+            i += node.skip;
+            continue;
+        }
+        if (i != ray.ignore_sphere) {
+            const double t = sphere_hit_2005(
+                sphere_roots_2005(ray.origin, ray.direction, node.center, node.radius),
+                ray.tnear);
+            if (t < closest) {
+                closest = t;
+                found = static_cast<std::uint32_t>(i);
+                if constexpr (AnyHit) return found;
+            }
+        }
+        ++i;
+    }
+    return found;
+}
+
+void SkipArray2005::intersect(std::span<const Ray> rays, std::span<Hit> hits) const {
+    for (std::size_t k = 0; k < rays.size(); ++k) {
+        const Ray& ray = rays[k];
+        Hit& hit = hits[k];
+        hit = Hit{};
+        if (!ray_is_traceable(ray)) continue;
+        double closest = ray.tfar;
+        const std::uint32_t found = walk<false>(ray, closest);
+        if (found == kNoSphere) continue;
+        hit = hit_2005(ray, closest, nodes_[found].center, nodes_[found].radius, found);
+    }
+}
+
+void SkipArray2005::occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const {
+    for (std::size_t k = 0; k < rays.size(); ++k) {
+        double closest = rays[k].tfar;
+        blocked[k] = ray_is_traceable(rays[k]) && walk<true>(rays[k], closest) != kNoSphere;
+    }
+}
+
+}  // namespace sphereflake

@@ -1,0 +1,1 @@
+# Benchmarks arrive with issue 4 (Google Benchmark).

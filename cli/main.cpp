@@ -1,0 +1,68 @@
+// sphereflake: render the classic sphereflake with interchangeable backends.
+
+#include <cstdio>
+#include <iostream>
+#include <new>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "sphereflake_version.h"
+
+namespace {
+
+using namespace sphereflake::cli;
+
+int fail(int code, const std::string& message) {
+    std::cerr << "sphereflake: " << message << "\n";
+    return code;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app("sphereflake " SPHEREFLAKE_VERSION
+                 ": render the classic sphereflake with interchangeable backends",
+                 "sphereflake");
+    app.set_version_flag("--version", "sphereflake " SPHEREFLAKE_VERSION);
+    app.require_subcommand(1);
+
+    RenderOptions render;
+    CLI::App* render_cmd = app.add_subcommand("render", "Build a backend and render the flake");
+    add_render_options(*render_cmd, render);
+
+    CLI::App* backends_cmd = app.add_subcommand("backends", "List backend keys");
+
+    int info_level = 6;
+    CLI::App* info_cmd =
+        app.add_subcommand("info", "Sphere count and estimated memory for each backend");
+    add_level_option(*info_cmd, info_level);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        return fail(kExitUsage, std::string(e.what()) + " (see 'sphereflake --help')");
+    }
+
+    try {
+        if (render_cmd->parsed()) return run_render(render);
+        if (backends_cmd->parsed()) return run_backends();
+        if (info_cmd->parsed()) return run_info(info_level);
+    } catch (const UsageError& e) {
+        return fail(kExitUsage, e.what());
+    } catch (const RuntimeFailure& e) {
+        return fail(kExitRuntime, e.what());
+    } catch (const std::bad_alloc&) {
+        return fail(kExitRuntime, "out of memory");
+    } catch (const std::exception& e) {
+        return fail(kExitRuntime, e.what());
+    }
+    return kExitUsage;
+}

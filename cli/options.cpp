@@ -1,0 +1,96 @@
+#include "cli/options.h"
+
+#include <charconv>
+#include <optional>
+
+#include "backends/registry.h"
+#include "cli/exit_codes.h"
+#include "core/flake.h"
+
+namespace sphereflake::cli {
+namespace {
+
+/// The whole string as a decimal integer, or nothing: no sign games, spaces or trailers.
+std::optional<long long> whole_number(const std::string& text) {
+    long long value = 0;
+    const char* end = text.data() + text.size();
+    const auto [stop, error] = std::from_chars(text.data(), end, value);
+    if (text.empty() || error != std::errc() || stop != end) return std::nullopt;
+    return value;
+}
+
+/// A CLI11 check that accepts whole numbers in [low, high]; its message says what is allowed.
+CLI::Validator whole_number_in(long long low, long long high, const std::string& extra = "") {
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            const auto value = whole_number(text);
+            if (value && *value >= low && *value <= high) return "";
+            return "must be a whole number from " + std::to_string(low) + " to " +
+                   std::to_string(high) + extra + ", got '" + text + "'";
+        },
+        "");
+}
+
+}  // namespace
+
+void add_level_option(CLI::App& command, int& level) {
+    command.add_option("--level", level, "Flake levels: (9^N - 1) / 8 spheres")
+        ->check(whole_number_in(1, kMaxFlakeLevel))
+        ->capture_default_str();
+}
+
+void add_render_options(CLI::App& command, RenderOptions& o) {
+    add_level_option(command, o.level);
+    command.add_option("--size", o.size, "Image size: W (square) or WxH, at most 65536")
+        ->capture_default_str();
+    command.add_option("--spp", o.view.spp, "Samples per pixel: 1, 4 (the 2005 grid) or 16")
+        ->check(CLI::Validator(
+            [](std::string& text) -> std::string {
+                const auto value = whole_number(text);
+                if (value && spp_is_supported(static_cast<int>(*value))) return "";
+                return "must be 1, 4 or 16, got '" + text + "'";
+            },
+            ""))
+        ->capture_default_str();
+    command.add_option("--backend", o.backend, "Backend key (see 'sphereflake backends')")
+        ->check(CLI::Validator(
+            [](std::string& key) -> std::string {
+                if (find_backend(key)) return "";
+                return "unknown backend '" + key + "'; known: " + backend_keys();
+            },
+            ""))
+        ->capture_default_str();
+    command.add_option("--threads", o.threads, "Worker threads; 0 means all cores")
+        ->check(whole_number_in(0, 4096, " (0 = all cores)"))
+        ->capture_default_str();
+    command.add_option("-o,--output", o.output, "Image file: .png .pgm .ppm .tif .exr")
+        ->capture_default_str();
+    command.add_option("--stats", o.stats_path, "Also write the summary as JSON to this file");
+    command.add_flag("--quiet", o.quiet, "Print nothing after the render");
+}
+
+void parse_size(const std::string& text, View& view) {
+    const auto x = text.find('x');
+    const std::string w = text.substr(0, x),
+                      h = x == std::string::npos ? w : text.substr(x + 1);
+    const auto width = whole_number(w), height = whole_number(h);
+    const auto in_range = [](const std::optional<long long>& v) {
+        return v && *v >= 1 && *v <= kMaxImageSide;
+    };
+    if (!in_range(width) || !in_range(height))
+        throw UsageError("--size: must be W or WxH with whole numbers from 1 to " +
+                         std::to_string(kMaxImageSide) + ", got '" + text + "'");
+    view.width = static_cast<int>(*width);
+    view.height = static_cast<int>(*height);
+}
+
+void finish_render_options(RenderOptions& o) {
+    parse_size(o.size, o.view);
+    const BackendInfo* backend = find_backend(o.backend);
+    if (o.level > backend->max_level)
+        throw UsageError("--level: backend '" + o.backend + "' takes levels 1 to " +
+                         std::to_string(backend->max_level) + ", got " +
+                         std::to_string(o.level));
+}
+
+}  // namespace sphereflake::cli

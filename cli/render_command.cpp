@@ -1,0 +1,156 @@
+// sphereflake render: build one backend, render the default view, write the picture.
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+
+#include <tbb/global_control.h>
+#include <tbb/info.h>
+#include <nlohmann/json.hpp>
+
+#include "backends/registry.h"
+#include "cli/commands.h"
+#include "cli/exit_codes.h"
+#include "cli/format.h"
+#include "core/atomic_file.h"
+#include "core/image_io.h"
+#include "core/memory.h"
+#include "core/renderer.h"
+
+namespace sphereflake::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Rewrites one stderr line at most ten times a second; only used when stderr is a terminal.
+class TerminalProgress {
+  public:
+    void operator()(std::uint64_t done, std::uint64_t total) {
+        std::lock_guard lock(mutex_);
+        const auto now = std::chrono::steady_clock::now();
+        if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
+        last_ = now;
+        std::fprintf(stderr, "\rrendering %5.1f%%", 100.0 * double(done) / double(total));
+        if (done == total) std::fprintf(stderr, "\r                \r");
+    }
+
+  private:
+    std::mutex mutex_;
+    std::chrono::steady_clock::time_point last_{};
+};
+
+void check_stats_path(const std::string& path) {
+    const fs::path parent = fs::path(path).parent_path();
+    const fs::path dir = parent.empty() ? fs::path(".") : parent;
+    std::error_code error;
+    if (fs::is_directory(path, error) || !fs::is_directory(dir, error) ||
+        ::access(dir.c_str(), W_OK) != 0)
+        throw UsageError("--stats: cannot write '" + path +
+                         "': it must be a file in an existing, writable directory");
+}
+
+/// Refuses, before anything is allocated, a level whose structure would not fit in memory.
+void check_memory(const BackendInfo& backend, const RenderOptions& o) {
+    const std::uint64_t pixels = std::uint64_t(o.view.width) * std::uint64_t(o.view.height);
+    // The double means, plus the 8-bit or float copy made for the file.
+    const std::uint64_t needed = backend.estimate_bytes(o.level) + pixels * (8 + 4);
+    const auto available = available_memory_bytes();
+    if (available && needed > *available)
+        throw RuntimeFailure("level " + std::to_string(o.level) + " with backend '" +
+                             backend.key + "' at " + o.size + " needs about " +
+                             format_bytes(needed) + " but only " + format_bytes(*available) +
+                             " of memory is available");
+}
+
+std::uint64_t peak_rss_bytes() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<std::uint64_t>(usage.ru_maxrss) * 1024;
+}
+
+nlohmann::ordered_json stats_json(const RenderOptions& o, int threads, const BuildStats& build,
+                                  const RenderStats& render) {
+    return {
+        {"backend", o.backend},
+        {"level", o.level},
+        {"spheres", build.sphere_count},
+        {"width", o.view.width},
+        {"height", o.view.height},
+        {"spp", o.view.spp},
+        {"threads", threads},
+        {"build_seconds", build.build_seconds},
+        {"render_seconds", render.render_seconds},
+        {"primary_rays", render.primary_rays},
+        {"shadow_rays", render.shadow_rays},
+        {"rays", render.rays()},
+        {"mrays_per_second", render.mrays_per_second()},
+        {"memory_bytes", build.memory_bytes},
+        {"bytes_per_sphere", double(build.memory_bytes) / double(build.sphere_count)},
+        {"nodes", build.node_count},
+        {"peak_rss_bytes", peak_rss_bytes()},
+        {"output", o.output},
+    };
+}
+
+void print_summary(const RenderOptions& o, int threads, const BuildStats& build,
+                   const RenderStats& render) {
+    std::printf("sphereflake render: level %d, %dx%d, %d spp, backend %s, %d threads\n",
+                o.level, o.view.width, o.view.height, o.view.spp, o.backend.c_str(), threads);
+    std::printf("  spheres     %s\n", format_count(build.sphere_count).c_str());
+    std::printf("  memory      %s (%.1f bytes/sphere)\n",
+                format_bytes(build.memory_bytes).c_str(),
+                double(build.memory_bytes) / double(build.sphere_count));
+    std::printf("  build       %.3f s\n", build.build_seconds);
+    std::printf("  render      %.3f s\n", render.render_seconds);
+    std::printf("  rays        %s (%s primary, %s shadow)\n",
+                format_count(render.rays()).c_str(), format_count(render.primary_rays).c_str(),
+                format_count(render.shadow_rays).c_str());
+    std::printf("  throughput  %.2f Mrays/s\n", render.mrays_per_second());
+    std::printf("  wrote       %s\n", o.output.c_str());
+}
+
+}  // namespace
+
+int run_render(RenderOptions& o) {
+    finish_render_options(o);
+    try {
+        check_image_path(o.output);
+    } catch (const ImageFileError& e) {
+        throw UsageError(std::string("-o: ") + e.what());
+    }
+    if (!o.stats_path.empty()) check_stats_path(o.stats_path);
+    const BackendInfo& info = *find_backend(o.backend);
+    check_memory(info, o);
+
+    const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
+                              static_cast<std::size_t>(threads));
+
+    std::unique_ptr<Backend> backend = info.create();
+    backend->build(o.level);
+
+    TerminalProgress progress;
+    const RenderResult result =
+        ::isatty(STDERR_FILENO)
+            ? render(*backend, o.view, [&](auto done, auto total) { progress(done, total); })
+            : render(*backend, o.view);
+
+    try {
+        write_image(result.image, o.output);
+        if (!o.stats_path.empty())
+            replace_file_with_text(
+                o.stats_path,
+                stats_json(o, threads, backend->stats(), result.stats).dump(2) + "\n");
+    } catch (const std::exception& e) {
+        throw RuntimeFailure(e.what());
+    }
+    if (!o.quiet) print_summary(o, threads, backend->stats(), result.stats);
+    return kExitOk;
+}
+
+}  // namespace sphereflake::cli

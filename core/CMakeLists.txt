@@ -1,0 +1,16 @@
+add_library(sphereflake_core STATIC
+    atomic_file.cpp
+    backend.cpp
+    camera.cpp
+    flake.cpp
+    float_ray.cpp
+    image.cpp
+    image_io.cpp
+    memory.cpp
+    renderer.cpp
+    shading.cpp)
+add_library(sphereflake::core ALIAS sphereflake_core)
+target_include_directories(sphereflake_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sphereflake_core
+    PUBLIC sphereflake::flags glm::glm TBB::tbb
+    PRIVATE OpenImageIO::OpenImageIO)

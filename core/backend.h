@@ -1,0 +1,65 @@
+#pragma once
+// The interface every backend implements, and what the registry knows about each one.
+// One virtual call per batch of rays; the per-ray loop inside a backend is not virtual.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+
+#include "core/ray.h"
+
+namespace sphereflake {
+
+/// How the renderer starts a shadow ray from a hit point.
+enum class ShadowRule {
+    /// 2005: start at p + n * 1e-12 and accept any hit, the own sphere included. Exact for
+    /// the double 2005 arithmetic, acne-prone anywhere else.
+    kOffset2005,
+    /// Start at p and ignore the sphere the ray leaves: exact for a convex sphere, which a
+    /// ray leaving it on the lit side cannot meet again.
+    kIgnoreOwnSphere,
+};
+
+/// What a backend reports about the structure it built.
+struct BuildStats {
+    double build_seconds = 0;        ///< wall time of build(), generation included
+    std::uint64_t memory_bytes = 0;  ///< bytes of the structure the backend keeps
+    std::uint64_t node_count = 0;    ///< nodes (or primitives) in that structure
+    std::uint64_t sphere_count = 0;
+};
+
+class Backend {
+  public:
+    virtual ~Backend() = default;
+
+    /// Generates the flake of `level` levels into this backend's own structure.
+    void build(int level);
+    const BuildStats& stats() const { return stats_; }
+
+    /// Closest hit of each ray; a miss leaves `sphere == kNoSphere`.
+    virtual void intersect(std::span<const Ray> rays, std::span<Hit> hits) const = 0;
+    /// 1 where anything at all lies on the ray's segment, else 0.
+    virtual void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const = 0;
+
+    virtual ShadowRule shadow_rule() const { return ShadowRule::kIgnoreOwnSphere; }
+
+  protected:
+    /// Builds the structure and returns its memory and node count.
+    virtual BuildStats build_structure(int level) = 0;
+
+  private:
+    BuildStats stats_;
+};
+
+/// A registry entry: one lowercase key per backend.
+struct BackendInfo {
+    std::string key;
+    std::string description;
+    int max_level;  ///< the deepest level the backend accepts at all (memory is checked apart)
+    std::function<std::uint64_t(int level)> estimate_bytes;  ///< memory build() will take
+    std::function<std::unique_ptr<Backend>()> create;
+};
+
+}  // namespace sphereflake

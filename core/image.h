@@ -1,0 +1,24 @@
+#pragma once
+// A rendered picture: the linear mean of each pixel's samples, in double so that the 8-bit
+// value floor(256 * mean) is the one the 2005 program computed.
+
+#include <cstdint>
+#include <vector>
+
+namespace sphereflake {
+
+struct Image {
+    int width = 0;
+    int height = 0;
+    std::vector<double> mean;  ///< row-major, first row at the top
+
+    Image() = default;
+    Image(int w, int h) : width(w), height(h), mean(static_cast<std::size_t>(w) * h, 0.0) {}
+
+    /// floor(256 * mean) clamped to [0, 255]: linear, no gamma, as in 2005.
+    static std::uint8_t to_8bit(double mean);
+    std::vector<std::uint8_t> pixels_8bit() const;
+    std::vector<float> pixels_float() const;
+};
+
+}  // namespace sphereflake
