@@ -10,9 +10,14 @@ namespace sphereflake {
 namespace {
 
 template <typename B>
-BackendInfo entry(std::string key, std::string description, int max_level) {
-    return BackendInfo{std::move(key), std::move(description), max_level, &B::estimate_bytes,
-                       [] { return std::make_unique<B>(); }};
+BackendInfo entry(std::string key, std::string description, int max_level,
+                  std::string oracle = "") {
+    return BackendInfo{std::move(key),
+                       std::move(description),
+                       max_level,
+                       &B::estimate_bytes,
+                       [] { return std::make_unique<B>(); },
+                       std::move(oracle)};
 }
 
 }  // namespace
@@ -22,11 +27,11 @@ std::span<const BackendInfo> backend_registry() {
         entry<SkipArray>("skiparray",
                          "stackless skip-array walk in float: 16-byte nodes, tight per-depth "
                          "bounds, robust sphere test (default)",
-                         kMaxFlakeLevel),
+                         kMaxFlakeLevel, "bruteforce"),
         entry<SkipArray2005>("skiparray-2005",
                              "the 2005 program's 72-byte double skip array, bit-exact with "
                              "its pictures",
-                             kMaxFlakeLevel),
+                             kMaxFlakeLevel, "bruteforce-2005"),
         entry<BruteForceFloat>("bruteforce",
                                "every sphere for every ray, robust float test (oracle; "
                                "levels 1-5)",

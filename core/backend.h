@@ -60,6 +60,9 @@ struct BackendInfo {
     int max_level;  ///< the deepest level the backend accepts at all (memory is checked apart)
     std::function<std::uint64_t(int level)> estimate_bytes;  ///< memory build() will take
     std::function<std::unique_ptr<Backend>()> create;
+    /// The oracle whose answers this backend must match exactly (same sphere, same
+    /// distance), or empty where there is none (the oracles themselves).
+    std::string oracle;
 };
 
 }  // namespace sphereflake

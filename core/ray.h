@@ -31,14 +31,16 @@ struct Hit {
     bool hit() const { return sphere != kNoSphere; }
 };
 
-/// Rays with a NaN or infinite origin or direction, or a NaN segment end, are misses in
-/// every backend; they never reach a traversal (Embree's debug assertions abort on them).
+/// Rays with a NaN or infinite origin or direction, a zero direction, or a NaN segment end
+/// are misses in every backend; they never reach a traversal (Embree's debug assertions
+/// abort on them).
 inline bool ray_is_traceable(const Ray& ray) {
     const auto finite = [](const glm::dvec3& v) {
         return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
     };
-    return finite(ray.origin) && finite(ray.direction) && !std::isnan(ray.tnear) &&
-           !std::isnan(ray.tfar) && ray.tnear <= ray.tfar;
+    const glm::dvec3& d = ray.direction;
+    return finite(ray.origin) && finite(d) && (d.x != 0 || d.y != 0 || d.z != 0) &&
+           !std::isnan(ray.tnear) && !std::isnan(ray.tfar) && ray.tnear <= ray.tfar;
 }
 
 }  // namespace sphereflake

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <tbb/blocked_range2d.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include "core/shading.h"
@@ -20,10 +21,10 @@ constexpr int kTileSize = 16;
 /// Traces one tile: its primary rays, then the shadow rays of the lit hits, then each
 /// pixel's mean, the samples summed in their fixed order.
 struct TileTracer {
-    const Backend& backend;
-    const Camera& camera;
-    const View& view;
-    Image& image;
+    const Backend* backend;
+    const Camera* camera;
+    const View* view;
+    Image* image;
 
     std::vector<Ray> primary, shadow;
     std::vector<Hit> hits;
@@ -32,13 +33,13 @@ struct TileTracer {
     std::vector<std::uint8_t> blocked;
 
     std::uint64_t trace(int row0, int row1, int col0, int col1) {
-        const int spp = view.spp;
+        const int spp = view->spp;
         primary.clear();
         for (int i = row0; i < row1; ++i)
             for (int j = col0; j < col1; ++j)
-                for (int s = 0; s < spp; ++s) primary.push_back(camera.primary_ray(i, j, s));
+                for (int s = 0; s < spp; ++s) primary.push_back(camera->primary_ray(i, j, s));
         hits.resize(primary.size());
-        backend.intersect(primary, hits);
+        backend->intersect(primary, hits);
 
         // Diffuse term of every sample; lit ones get a shadow ray.
         shade.assign(primary.size(), 0.0);
@@ -49,11 +50,11 @@ struct TileTracer {
             const double d = diffuse(hits[k]);
             if (d <= 0.0) continue;
             shade[k] = d;
-            shadow.push_back(shadow_ray(primary[k], hits[k], backend.shadow_rule()));
+            shadow.push_back(shadow_ray(primary[k], hits[k], backend->shadow_rule()));
             shadow_sample.push_back(k);
         }
         blocked.resize(shadow.size());
-        backend.occluded(shadow, blocked);
+        backend->occluded(shadow, blocked);
         for (std::size_t m = 0; m < shadow.size(); ++m)
             if (blocked[m]) shade[shadow_sample[m]] = 0.0;
 
@@ -62,7 +63,7 @@ struct TileTracer {
             for (int j = col0; j < col1; ++j) {
                 double sum = 0;
                 for (int s = 0; s < spp; ++s) sum += shade[k++];
-                image.mean[static_cast<std::size_t>(i) * view.width + j] = sum / spp;
+                image->mean[static_cast<std::size_t>(i) * view->width + j] = sum / spp;
             }
         return shadow.size();
     }
@@ -76,11 +77,16 @@ RenderResult render(const Backend& backend, const View& view, const RenderProgre
     const std::uint64_t total = static_cast<std::uint64_t>(view.width) * view.height;
     std::atomic<std::uint64_t> shadow_rays{0}, pixels_done{0};
 
+    // One tracer per thread, its buffers reused from tile to tile: fresh ones for every tile
+    // cost a page fault per buffer page, measurable next to the walk itself.
+    tbb::enumerable_thread_specific<TileTracer> tracers(
+        TileTracer{&backend, &camera, &view, &result.image, {}, {}, {}, {}, {}, {}});
+
     const auto start = std::chrono::steady_clock::now();
     tbb::parallel_for(
         tbb::blocked_range2d<int>(0, view.height, kTileSize, 0, view.width, kTileSize),
         [&](const tbb::blocked_range2d<int>& tile) {
-            TileTracer tracer{backend, camera, view, result.image, {}, {}, {}, {}, {}, {}};
+            TileTracer& tracer = tracers.local();
             shadow_rays += tracer.trace(tile.rows().begin(), tile.rows().end(),
                                         tile.cols().begin(), tile.cols().end());
             const std::uint64_t pixels =

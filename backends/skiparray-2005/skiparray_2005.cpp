@@ -28,30 +28,33 @@ BuildStats SkipArray2005::build_structure(int level) {
 // closest hit) the two rules agree to the bit, and for rays that start inside a bound with a
 // hit already found this one is correct where the 2005 one is not.
 template <bool AnyHit>
-std::uint32_t SkipArray2005::walk(const Ray& ray, double& closest) const {
+std::uint32_t SkipArray2005::walk(const Ray& ray, double& closest_out) const {
+    // Everything the loop reads lives in locals, so that it stays in registers.
+    const glm::dvec3 origin = ray.origin, direction = ray.direction;
+    const double tnear = ray.tnear;
+    const std::uint64_t ignore = ray.ignore_sphere, count = count_;
+    const SkipNode2005* const nodes = nodes_.get();
+    double closest = closest_out;
     std::uint32_t found = kNoSphere;
-    const SkipNode2005* nodes = nodes_.get();
     std::uint64_t i = 0;
-    while (i < count_) {
+    while (i < count) {
         const SkipNode2005& node = nodes[i];
         const Roots2005 bound =
-            sphere_roots_2005(ray.origin, ray.direction, node.bound_center, node.bound_radius);
-        if (!bound.valid || bound.t2 < ray.tnear || !(bound.t1 < closest)) {
+            sphere_roots_2005(origin, direction, node.bound_center, node.bound_radius);
+        if (!bound.valid || bound.t2 < tnear || !(bound.t1 < closest)) {
             i += node.skip;
             continue;
         }
-        if (i != ray.ignore_sphere) {
-            const double t = sphere_hit_2005(
-                sphere_roots_2005(ray.origin, ray.direction, node.center, node.radius),
-                ray.tnear);
-            if (t < closest) {
-                closest = t;
-                found = static_cast<std::uint32_t>(i);
-                if constexpr (AnyHit) return found;
-            }
+        const double t = sphere_hit_2005(
+            sphere_roots_2005(origin, direction, node.center, node.radius), tnear);
+        if (t < closest && i != ignore) {
+            closest = t;
+            found = static_cast<std::uint32_t>(i);
+            if constexpr (AnyHit) break;
         }
         ++i;
     }
+    closest_out = closest;
     return found;
 }
 

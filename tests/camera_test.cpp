@@ -1,0 +1,66 @@
+// The sample patterns: the 2005 grid exactly, and a 16-sample grid with the same shape.
+
+#include <algorithm>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <glm/geometric.hpp>
+
+#include "core/camera.h"
+
+namespace sphereflake {
+namespace {
+
+TEST(Camera, FourSamplesAreThe2005GridInItsOrder) {
+    const std::vector<glm::dvec2> grid = rotated_grid(4);
+    const double expected[4][2] = {
+        {-3 / 3., -1 / 3.}, {+1 / 3., -3 / 3.}, {-1 / 3., +3 / 3.}, {+3 / 3., +1 / 3.}};
+    ASSERT_EQ(grid.size(), 4u);
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(grid[i].x, expected[i][0]) << "sample " << i;
+        EXPECT_EQ(grid[i].y, expected[i][1]) << "sample " << i;
+    }
+}
+
+TEST(Camera, OneSampleIsThePixelCentre) {
+    const std::vector<glm::dvec2> grid = rotated_grid(1);
+    ASSERT_EQ(grid.size(), 1u);
+    EXPECT_EQ(grid[0], glm::dvec2(0.0));
+}
+
+TEST(Camera, SixteenSamplesHaveDistinctRowsAndColumnsEvenlySpaced) {
+    const std::vector<glm::dvec2> grid = rotated_grid(16);
+    ASSERT_EQ(grid.size(), 16u);
+    std::set<double> xs, ys;
+    for (const glm::dvec2& g : grid) {
+        xs.insert(g.x);
+        ys.insert(g.y);
+        EXPECT_GE(g.x, -1.0);
+        EXPECT_LE(g.x, 1.0);
+    }
+    EXPECT_EQ(xs.size(), 16u);
+    EXPECT_EQ(ys.size(), 16u);
+    EXPECT_EQ(*xs.begin(), -1.0);
+    EXPECT_EQ(*xs.rbegin(), 1.0);
+}
+
+TEST(Camera, PrimaryRaysAreUnitAndStartAtTheEye) {
+    const Camera camera(View{64, 32, 4});
+    for (int s = 0; s < 4; ++s) {
+        const Ray ray = camera.primary_ray(5, 7, s);
+        EXPECT_EQ(ray.origin, glm::dvec3(0, 0, -4.5));
+        EXPECT_NEAR(glm::length(ray.direction), 1.0, 1e-15);
+        EXPECT_GT(ray.direction.z, 0.0);
+    }
+    // Row 0 is the top of the picture: its rays go up (+y), the last row's go down.
+    EXPECT_GT(camera.primary_ray(0, 0, 0).direction.y, 0.0);
+    EXPECT_LT(camera.primary_ray(31, 0, 0).direction.y, 0.0);
+}
+
+TEST(Camera, SupportedSampleCounts) {
+    for (int spp : {1, 4, 16}) EXPECT_TRUE(spp_is_supported(spp));
+    for (int spp : {0, 2, 3, 8, 9, 32, -4}) EXPECT_FALSE(spp_is_supported(spp));
+}
+
+}  // namespace
+}  // namespace sphereflake

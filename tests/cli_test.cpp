@@ -1,0 +1,181 @@
+// The command line as a user meets it: exit codes, one-line errors, files left alone.
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/test_support.h"
+
+namespace sphereflake {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+    int exit_code;
+    std::string out, err;
+};
+
+std::string read_text(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::string quoted(const std::string& arg) {
+    std::string q = "'";
+    for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+/// Runs the sphereflake binary in `dir` with `args`, capturing both streams.
+CliRun run_cli(const fs::path& dir, const std::vector<std::string>& args) {
+    std::string command = "cd " + quoted(dir.string()) + " && " + quoted(SPHEREFLAKE_CLI);
+    for (const std::string& a : args) command += " " + quoted(a);
+    const fs::path out = dir / ".out", err = dir / ".err";
+    command += " >" + quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
+    const int status = std::system(command.c_str());
+    CliRun run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};
+    fs::remove(out);
+    fs::remove(err);
+    return run;
+}
+
+std::size_t line_count(const std::string& text) {
+    return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+}
+
+class CliTest : public testing::Test {
+  protected:
+    void SetUp() override { dir_ = test::make_temp_dir(); }
+    void TearDown() override { fs::remove_all(dir_); }
+    fs::path dir_;
+};
+
+struct BadInput {
+    std::vector<std::string> args;
+    std::string must_mention;  ///< the flag (or value) the one-line message names
+};
+
+const BadInput kBadInputs[] = {
+    {{"--level", "0"}, "--level"},
+    {{"--level", "-3"}, "--level"},
+    {{"--level", "six"}, "--level"},
+    {{"--level", "12"}, "--level"},
+    {{"--level", "6", "--backend", "bruteforce"}, "--level"},
+    {{"--size", "0"}, "--size"},
+    {{"--size", "-64"}, "--size"},
+    {{"--size", "big"}, "--size"},
+    {{"--size", "65537"}, "--size"},
+    {{"--size", "64x0"}, "--size"},
+    {{"--size", "64x"}, "--size"},
+    {{"--spp", "2"}, "--spp"},
+    {{"--spp", "0"}, "--spp"},
+    {{"--spp", "many"}, "--spp"},
+    {{"--backend", "nope"}, "skiparray-2005"},  // lists the known keys
+    {{"--threads", "-1"}, "--threads"},
+    {{"--threads", "two"}, "--threads"},
+    {{"-o", "no/such/dir/out.png"}, "no/such/dir"},
+    {{"-o", "out.bmp2"}, ".png"},  // lists the known extensions
+    {{"-o", "out"}, ".png"},
+    {{"--stats", "no/such/dir/s.json"}, "--stats"},
+    {{"--frobnicate"}, "--frobnicate"},
+};
+
+TEST_F(CliTest, EveryBadInputIsOneLineExitTwoAndWritesNothing) {
+    const fs::path existing = dir_ / "flake.png";
+    for (const BadInput& bad : kBadInputs) {
+        { std::ofstream(existing) << "precious"; }
+        std::vector<std::string> args = {"render", "--level", "2", "--size", "16"};
+        args.insert(args.end(), bad.args.begin(), bad.args.end());
+        const CliRun run = run_cli(dir_, args);
+        std::string what;
+        for (const auto& a : bad.args) what += a + " ";
+        EXPECT_EQ(run.exit_code, 2) << what << run.err;
+        EXPECT_EQ(line_count(run.err), 1u) << what << run.err;
+        EXPECT_NE(run.err.find(bad.must_mention), std::string::npos) << what << run.err;
+        EXPECT_EQ(run.out, "") << what;
+        EXPECT_EQ(read_text(existing), "precious") << what;
+        EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 1)
+            << what << ": something was written";
+    }
+}
+
+TEST_F(CliTest, MemoryGuardRefusesWithBothNumbersAndExitThree) {
+    const CliRun run =
+        run_cli(dir_, {"render", "--level", "11", "--backend", "skiparray-2005"});
+    EXPECT_EQ(run.exit_code, 3) << run.err;
+    EXPECT_EQ(line_count(run.err), 1u) << run.err;
+    EXPECT_NE(run.err.find("needs about"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("available"), std::string::npos) << run.err;
+    EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+TEST_F(CliTest, RenderWritesImageSummaryAndStats) {
+    const CliRun run =
+        run_cli(dir_, {"render", "--level", "3", "--size", "48x32", "--spp", "16", "--threads",
+                       "2", "-o", "f.exr", "--stats", "s.json"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_TRUE(fs::exists(dir_ / "f.exr"));
+    for (const char* word : {"spheres", "memory", "build", "render", "rays", "Mrays/s"})
+        EXPECT_NE(run.out.find(word), std::string::npos) << word << " missing in\n" << run.out;
+    const auto stats = nlohmann::json::parse(read_text(dir_ / "s.json"));
+    for (const char* field :
+         {"backend", "level", "spheres", "width", "height", "spp", "threads", "build_seconds",
+          "render_seconds", "primary_rays", "shadow_rays", "rays", "mrays_per_second",
+          "memory_bytes", "bytes_per_sphere"})
+        EXPECT_TRUE(stats.contains(field)) << field;
+    EXPECT_EQ(stats["backend"], "skiparray");
+    EXPECT_EQ(stats["spheres"], 91);
+    EXPECT_EQ(stats["width"], 48);
+    EXPECT_EQ(stats["height"], 32);
+    EXPECT_EQ(stats["spp"], 16);
+    EXPECT_EQ(stats["threads"], 2);
+    EXPECT_EQ(stats["primary_rays"], 48 * 32 * 16);
+    EXPECT_EQ(
+        stats["rays"].get<std::uint64_t>(),
+        stats["primary_rays"].get<std::uint64_t>() + stats["shadow_rays"].get<std::uint64_t>());
+    EXPECT_EQ(stats["bytes_per_sphere"], 16.0);
+}
+
+TEST_F(CliTest, QuietPrintsNothing) {
+    const CliRun run = run_cli(dir_, {"render", "--level", "2", "--size", "16", "--quiet"});
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_EQ(run.out, "");
+    EXPECT_EQ(run.err, "");  // stderr is not a terminal: no progress either
+    EXPECT_TRUE(fs::exists(dir_ / "flake.png"));
+}
+
+TEST_F(CliTest, BackendsInfoHelpAndVersion) {
+    const CliRun backends = run_cli(dir_, {"backends"});
+    EXPECT_EQ(backends.exit_code, 0);
+    for (const char* key : {"skiparray", "skiparray-2005", "bruteforce", "bruteforce-2005"})
+        EXPECT_NE(backends.out.find(key), std::string::npos) << key;
+
+    const CliRun info = run_cli(dir_, {"info", "--level", "9"});
+    EXPECT_EQ(info.exit_code, 0);
+    EXPECT_NE(info.out.find("48,427,561"), std::string::npos) << info.out;
+    EXPECT_NE(info.out.find("3.2 GiB"), std::string::npos) << info.out;  // 72 B x 48.4 M
+
+    EXPECT_EQ(run_cli(dir_, {"info", "--level", "0"}).exit_code, 2);
+    const CliRun version = run_cli(dir_, {"--version"});
+    EXPECT_EQ(version.exit_code, 0);
+    EXPECT_EQ(version.out.rfind("sphereflake ", 0), 0u) << version.out;
+    const CliRun help = run_cli(dir_, {"render", "--help"});
+    EXPECT_EQ(help.exit_code, 0);
+    EXPECT_NE(help.out.find("--spp"), std::string::npos);
+    EXPECT_EQ(run_cli(dir_, {}).exit_code, 2);
+    EXPECT_EQ(run_cli(dir_, {"paint"}).exit_code, 2);
+    EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+}  // namespace
+}  // namespace sphereflake

@@ -1,0 +1,28 @@
+#pragma once
+// Seeded random rays about the flake, the same on every machine: the generator is
+// mt19937_64 and the doubles come from its bits, not from a library distribution.
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "core/ray.h"
+
+namespace sphereflake::test {
+
+/// Where the rays of a set start.
+enum class RayOrigins {
+    kOutside,  ///< 2.5 to 6 from the centre, aimed into the flake's ball
+    kInside,   ///< anywhere in the flake's ball (inside spheres too), any direction
+    kFar,      ///< 10^5 to 3 10^5 away (as Embree's tests do), aimed into the flake's ball
+    kSurface,  ///< on a sphere of the flake, leaving it, ignoring it (as shadow rays do)
+};
+
+const char* to_string(RayOrigins origins);
+
+/// `count` rays of one kind; some carry a random segment (tnear, tfar) instead of (0, inf).
+/// `kSurface` needs the level to pick spheres from.
+std::vector<Ray> random_rays(RayOrigins origins, std::size_t count, std::uint64_t seed,
+                             int level);
+
+}  // namespace sphereflake::test

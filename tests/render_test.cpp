@@ -1,0 +1,96 @@
+// Renderer properties: determinism across thread counts, and no shadow acne.
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include "backends/registry.h"
+#include "core/renderer.h"
+#include "core/shading.h"
+#include "tests/test_support.h"
+
+namespace sphereflake {
+namespace {
+
+class EveryBackend : public testing::TestWithParam<std::string> {};
+
+TEST_P(EveryBackend, OneAndTwoThreadsGiveIdenticalImages) {
+    const auto backend = test::build_backend(GetParam(), 4);
+    const View view{96, 80, 4};
+    Image one, two;
+    {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+        one = render(*backend, view).image;
+    }
+    {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+        two = render(*backend, view).image;
+    }
+    ASSERT_EQ(one.mean.size(), two.mean.size());
+    for (std::size_t i = 0; i < one.mean.size(); ++i)
+        ASSERT_EQ(one.mean[i], two.mean[i]) << "pixel " << i;
+}
+
+// One sphere cannot shadow itself: every sample whose normal faces the light is lit, so
+// every pixel is its samples' diffuse mean, never a darker one.
+TEST_P(EveryBackend, LevelOneHasNoShadowedPixelFacingTheLight) {
+    const auto backend = test::build_backend(GetParam(), 1);
+    const View view{128, 128, 1};
+    const Camera camera(view);
+    const Image image = render(*backend, view).image;
+    std::size_t lit = 0;
+    for (int i = 0; i < view.height; ++i)
+        for (int j = 0; j < view.width; ++j) {
+            const Ray ray = camera.primary_ray(i, j, 0);
+            Hit hit;
+            backend->intersect(std::span(&ray, 1), std::span(&hit, 1));
+            if (!hit.hit() || diffuse(hit) <= 0) continue;
+            ++lit;
+            ASSERT_EQ(image.mean[std::size_t(i) * view.width + j], diffuse(hit))
+                << GetParam() << " pixel row " << i << " column " << j << " is shadowed";
+        }
+    EXPECT_GT(lit, 1000u);
+}
+
+TEST_P(EveryBackend, CountsRaysAndBuildStats) {
+    const auto backend = test::build_backend(GetParam(), 3);
+    EXPECT_EQ(backend->stats().sphere_count, 91u);
+    EXPECT_GT(backend->stats().memory_bytes, 0u);
+    EXPECT_EQ(backend->stats().memory_bytes, find_backend(GetParam())->estimate_bytes(3));
+    const RenderResult result = render(*backend, View{64, 48, 16});
+    EXPECT_EQ(result.stats.primary_rays, 64u * 48u * 16u);
+    EXPECT_GT(result.stats.shadow_rays, 0u);
+    EXPECT_LT(result.stats.shadow_rays, result.stats.primary_rays);
+}
+
+std::vector<std::string> all_keys() {
+    std::vector<std::string> keys;
+    for (const BackendInfo& info : backend_registry()) keys.push_back(info.key);
+    return keys;
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, EveryBackend, testing::ValuesIn(all_keys()),
+                         [](const auto& info) {
+                             std::string name = info.param;
+                             for (char& c : name)
+                                 if (c == '-') c = '_';
+                             return name;
+                         });
+
+TEST(Render, BruteForceRefusesLevelsAboveFive) {
+    EXPECT_THROW(test::build_backend("bruteforce", 6), std::invalid_argument);
+}
+
+TEST(Render, NonSquareImagesKeepTheFlakeCentred) {
+    // A wide image: the flake is centred, so the picture is symmetric in where it has hits.
+    const Image image = test::render_with("skiparray", 3, View{160, 90, 1});
+    std::size_t left = 0, right = 0;
+    for (int i = 0; i < 90; ++i)
+        for (int j = 0; j < 160; ++j)
+            (j < 80 ? left : right) += image.mean[std::size_t(i) * 160 + j] > 0;
+    EXPECT_GT(left, 500u);
+    EXPECT_GT(right, 500u);
+    EXPECT_EQ(image.mean[0], 0.0);  // corners are background
+}
+
+}  // namespace
+}  // namespace sphereflake

@@ -1,0 +1,58 @@
+#include "tests/test_support.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+#include <OpenImageIO/imagebuf.h>
+
+#include "backends/registry.h"
+#include "core/renderer.h"
+
+namespace sphereflake::test {
+
+std::string reference_dir() {
+    if (const char* dir = std::getenv("SPHEREFLAKE_REFERENCE_DIR")) return dir;
+    return SPHEREFLAKE_REFERENCE_DIR;
+}
+
+std::unique_ptr<Backend> build_backend(const std::string& key, int level) {
+    const BackendInfo* info = find_backend(key);
+    if (!info) throw std::invalid_argument("no backend " + key);
+    std::unique_ptr<Backend> backend = info->create();
+    backend->build(level);
+    return backend;
+}
+
+Image render_with(const std::string& key, int level, const View& view) {
+    return render(*build_backend(key, level), view).image;
+}
+
+std::vector<int> read_grey_levels(const std::string& path, int full_scale, int* width,
+                                  int* height) {
+    OIIO::ImageBuf buffer(path);
+    if (!buffer.read(0, 0, true, OIIO::TypeDesc::FLOAT))
+        throw std::runtime_error("cannot read " + path + ": " + buffer.geterror());
+    const OIIO::ImageSpec& spec = buffer.spec();
+    if (width) *width = spec.width;
+    if (height) *height = spec.height;
+    std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height);
+    buffer.get_pixels(OIIO::ROI(0, spec.width, 0, spec.height, 0, 1, 0, 1),
+                      OIIO::TypeDesc::FLOAT, pixels.data());
+    // OpenImageIO hands back value / full scale, after a round trip through its own integer
+    // type; rounding recovers the integer exactly.
+    std::vector<int> levels(pixels.size());
+    for (std::size_t i = 0; i < pixels.size(); ++i)
+        levels[i] = static_cast<int>(std::lround(pixels[i] * full_scale));
+    return levels;
+}
+
+std::string make_temp_dir() {
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "sphereflake-test-XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
+    return pattern;
+}
+
+}  // namespace sphereflake::test
