@@ -1,5 +1,8 @@
 #include "backends/skiparray/skiparray.h"
 
+#include <algorithm>
+
+#include "backends/skiparray/lanes.h"
 #include "core/flake_bounds.h"
 #include "core/sphere_test.h"
 
@@ -14,9 +17,12 @@ BuildStats SkipArray::build_structure(int level) {
     for (int d = 0; d < level; ++d) {
         const FlakeDepth& depth = layout.depth(d);
         const float bound = depth.height > 1 ? padded_float_bound(subtree_extent(depth)) : 0.0f;
+        const auto radius = static_cast<float>(depth.radius);
         depths_[static_cast<std::size_t>(d)] =
-            SkipDepth{static_cast<float>(depth.radius), bound * bound,
-                      static_cast<std::uint32_t>(depth.subtree_size)};
+            SkipDepth{.radius = radius,
+                      .radius_sq = radius * radius,
+                      .bound_sq = bound * bound,
+                      .skip = static_cast<std::uint32_t>(depth.subtree_size)};
     }
     count_ = layout.sphere_count();
     nodes_.reset(new SkipNode[count_]);  // raw: the generator writes every slot once
@@ -28,50 +34,96 @@ BuildStats SkipArray::build_structure(int level) {
 }
 
 template <bool AnyHit>
-std::uint32_t SkipArray::walk(const FloatRay& ray, float& closest) const {
-    std::uint32_t found = kNoSphere;
-    const SkipNode* nodes = nodes_.get();
+void SkipArray::walk_packet(const FloatRay* rays, int n, float* closest_out,
+                            std::uint32_t* found) const {
+    // Lanes without a ray get an empty segment, so they never meet a bound.
+    Floats ox{}, oy{}, oz{}, dx{}, dy{}, dz{}, tnear = splat(INFINITY),
+                                               closest = splat(-INFINITY);
+    unsigned live = 0;
+    for (int l = 0; l < n; ++l) {
+        found[l] = kNoSphere;
+        if (!rays[l].traceable) continue;
+        const FloatRay& r = rays[l];
+        ox[l] = r.origin.x, oy[l] = r.origin.y, oz[l] = r.origin.z;
+        dx[l] = r.direction.x, dy[l] = r.direction.y, dz[l] = r.direction.z;
+        tnear[l] = r.tnear, closest[l] = r.tfar;
+        live |= 1u << l;
+    }
+    const SkipNode* const nodes = nodes_.get();
+    const std::uint64_t count = live ? count_ : 0;
     std::uint64_t i = 0;
-    while (i < count_) {
+    while (i < count) {
         const SkipNode& node = nodes[i];
         const SkipDepth& depth = depths_[node.depth];
-        const SphereProjection p = project_center(ray.origin, ray.direction, node.center);
-        // Skip the whole subtree when its bound misses the segment still worth searching.
-        if (depth.bound_sq > 0 && !segment_meets_ball(p, depth.bound_sq, ray.tnear, closest)) {
-            i += depth.skip;
-            continue;
-        }
-        if (i != ray.ignore_sphere) {
-            const float t = sphere_hit(p, depth.radius, ray.tnear, closest);
-            if (t < closest) {
-                closest = t;
-                found = static_cast<std::uint32_t>(i);
-                if constexpr (AnyHit) return found;
+        // project_center() for every lane, operation for operation.
+        const Floats fx = ox - node.center.x, fy = oy - node.center.y, fz = oz - node.center.z;
+        const Floats b = -(fx * dx + fy * dy + fz * dz);
+        const Floats lx = fx + b * dx, ly = fy + b * dy, lz = fz + b * dz;
+        const Floats miss_sq = lx * lx + ly * ly + lz * lz;
+
+        // Skip the subtree when no ray's segment meets its bound. segment_meets_ball()
+        // without the square root: entry b - s < closest and exit b + s > tnear.
+        if (depth.bound_sq > 0) {
+            const Floats disc = depth.bound_sq - miss_sq;
+            const Floats to_far = b - closest, to_near = tnear - b;
+            const Mask meets = (disc >= 0) & ((to_far < 0) | (to_far * to_far < disc)) &
+                               ((to_near < 0) | (to_near * to_near < disc));
+            if (!any(meets)) {
+                i += depth.skip;
+                continue;
             }
         }
+        // Lanes whose ray passes within the sphere's radius get the shared scalar test.
+        unsigned candidates = mask_bits(depth.radius_sq - miss_sq >= 0) & live;
+        while (candidates) {
+            const int l = __builtin_ctz(candidates);
+            candidates &= candidates - 1;
+            const FloatRay& r = rays[l];
+            if (i == r.ignore_sphere) continue;
+            const float t = sphere_hit(project_center(r.origin, r.direction, node.center),
+                                       depth.radius, r.tnear, closest[l]);
+            if (!(t < closest[l])) continue;
+            found[l] = static_cast<std::uint32_t>(i);
+            closest_out[l] = t;
+            if constexpr (AnyHit) {
+                live &= ~(1u << l);  // done: an empty segment from now on
+                tnear[l] = INFINITY, closest[l] = -INFINITY;
+            } else {
+                closest[l] = t;
+            }
+        }
+        if (AnyHit && !live) break;
         ++i;
     }
-    return found;
 }
 
 void SkipArray::intersect(std::span<const Ray> rays, std::span<Hit> hits) const {
-    for (std::size_t k = 0; k < rays.size(); ++k) {
-        hits[k] = Hit{};
-        const FloatRay fray = to_float_ray(rays[k], kFlakeSceneBall);
-        if (!fray.traceable) continue;
-        float closest = fray.tfar;
-        const std::uint32_t found = walk<false>(fray, closest);
-        if (found == kNoSphere) continue;
-        hits[k] = to_double_hit(rays[k], fray, closest, nodes_[found].center,
-                                depths_[nodes_[found].depth].radius, found);
+    for (std::size_t k0 = 0; k0 < rays.size(); k0 += kLanes) {
+        const int n = static_cast<int>(std::min<std::size_t>(kLanes, rays.size() - k0));
+        FloatRay frays[kLanes];
+        float closest[kLanes];
+        std::uint32_t found[kLanes];
+        for (int l = 0; l < n; ++l) frays[l] = to_float_ray(rays[k0 + l], kFlakeSceneBall);
+        walk_packet<false>(frays, n, closest, found);
+        for (int l = 0; l < n; ++l) {
+            const std::uint32_t s = found[l];
+            hits[k0 + l] = s == kNoSphere ? Hit{}
+                                          : to_double_hit(rays[k0 + l], frays[l], closest[l],
+                                                          nodes_[s].center,
+                                                          depths_[nodes_[s].depth].radius, s);
+        }
     }
 }
 
 void SkipArray::occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const {
-    for (std::size_t k = 0; k < rays.size(); ++k) {
-        const FloatRay fray = to_float_ray(rays[k], kFlakeSceneBall);
-        float closest = fray.tfar;
-        blocked[k] = fray.traceable && walk<true>(fray, closest) != kNoSphere;
+    for (std::size_t k0 = 0; k0 < rays.size(); k0 += kLanes) {
+        const int n = static_cast<int>(std::min<std::size_t>(kLanes, rays.size() - k0));
+        FloatRay frays[kLanes];
+        float closest[kLanes];
+        std::uint32_t found[kLanes];
+        for (int l = 0; l < n; ++l) frays[l] = to_float_ray(rays[k0 + l], kFlakeSceneBall);
+        walk_packet<true>(frays, n, closest, found);
+        for (int l = 0; l < n; ++l) blocked[k0 + l] = found[l] != kNoSphere;
     }
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // skiparray (the default backend): the 2005 stackless skip-array walk in float, over
-// 16-byte nodes, with tight per-depth bounds and the shared robust sphere test.
+// 16-byte nodes, with tight per-depth bounds and the shared robust sphere test, walked by
+// packets of eight rays.
 
 #include <array>
 #include <cstdint>
@@ -25,6 +26,7 @@ static_assert(sizeof(SkipNode) == 16);
 /// What every node of one depth shares.
 struct SkipDepth {
     float radius;        ///< sphere radius, rounded to nearest
+    float radius_sq;     ///< radius * radius, as the sphere test computes it
     float bound_sq;      ///< squared bound radius, padded to stay conservative; 0 for leaves
     std::uint32_t skip;  ///< slots to the next subtree: the exact subtree size
 };
@@ -38,8 +40,11 @@ class SkipArray final : public Backend {
 
   private:
     BuildStats build_structure(int level) override;
+    /// Walks the array once for up to kLanes rays at a time (coherent rays share most of
+    /// their walk): a subtree is skipped when every ray misses its bound. Each ray's spheres
+    /// are tested with the shared scalar test, so results equal a one-ray walk's.
     template <bool AnyHit>
-    std::uint32_t walk(const FloatRay& ray, float& closest) const;
+    void walk_packet(const FloatRay* rays, int n, float* closest, std::uint32_t* found) const;
 
     std::unique_ptr<SkipNode[]> nodes_;
     std::uint64_t count_ = 0;
