@@ -97,34 +97,32 @@ void SkipArray::walk_packet(const FloatRay* rays, int n, float* closest_out,
     }
 }
 
-void SkipArray::intersect(std::span<const Ray> rays, std::span<Hit> hits) const {
+template <bool AnyHit, typename Result>
+void SkipArray::trace_packets(std::span<const Ray> rays, Result&& result) const {
     for (std::size_t k0 = 0; k0 < rays.size(); k0 += kLanes) {
         const int n = static_cast<int>(std::min<std::size_t>(kLanes, rays.size() - k0));
         FloatRay frays[kLanes];
         float closest[kLanes];
         std::uint32_t found[kLanes];
         for (int l = 0; l < n; ++l) frays[l] = to_float_ray(rays[k0 + l], kFlakeSceneBall);
-        walk_packet<false>(frays, n, closest, found);
-        for (int l = 0; l < n; ++l) {
-            const std::uint32_t s = found[l];
-            hits[k0 + l] = s == kNoSphere ? Hit{}
-                                          : to_double_hit(rays[k0 + l], frays[l], closest[l],
-                                                          nodes_[s].center,
-                                                          depths_[nodes_[s].depth].radius, s);
-        }
+        walk_packet<AnyHit>(frays, n, closest, found);
+        for (int l = 0; l < n; ++l) result(k0 + l, frays[l], closest[l], found[l]);
     }
 }
 
+void SkipArray::intersect(std::span<const Ray> rays, std::span<Hit> hits) const {
+    trace_packets<false>(
+        rays, [&](std::size_t k, const FloatRay& fray, float t, std::uint32_t s) {
+            hits[k] = s == kNoSphere ? Hit{}
+                                     : to_double_hit(rays[k], fray, t, nodes_[s].center,
+                                                     depths_[nodes_[s].depth].radius, s);
+        });
+}
+
 void SkipArray::occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const {
-    for (std::size_t k0 = 0; k0 < rays.size(); k0 += kLanes) {
-        const int n = static_cast<int>(std::min<std::size_t>(kLanes, rays.size() - k0));
-        FloatRay frays[kLanes];
-        float closest[kLanes];
-        std::uint32_t found[kLanes];
-        for (int l = 0; l < n; ++l) frays[l] = to_float_ray(rays[k0 + l], kFlakeSceneBall);
-        walk_packet<true>(frays, n, closest, found);
-        for (int l = 0; l < n; ++l) blocked[k0 + l] = found[l] != kNoSphere;
-    }
+    trace_packets<true>(rays, [&](std::size_t k, const FloatRay&, float, std::uint32_t s) {
+        blocked[k] = s != kNoSphere;
+    });
 }
 
 }  // namespace sphereflake

@@ -45,6 +45,9 @@ class SkipArray final : public Backend {
     /// are tested with the shared scalar test, so results equal a one-ray walk's.
     template <bool AnyHit>
     void walk_packet(const FloatRay* rays, int n, float* closest, std::uint32_t* found) const;
+    /// Converts `rays` packet by packet, walks them, and calls result(k, float ray, t, id).
+    template <bool AnyHit, typename Result>
+    void trace_packets(std::span<const Ray> rays, Result&& result) const;
 
     std::unique_ptr<SkipNode[]> nodes_;
     std::uint64_t count_ = 0;
