@@ -10,3 +10,9 @@ add_library(sphereflake_backends STATIC registry.cpp)
 add_library(sphereflake::backends ALIAS sphereflake_backends)
 target_link_libraries(sphereflake_backends PUBLIC
     sphereflake_skiparray sphereflake_skiparray_2005 sphereflake_bruteforce)
+
+# Embree 4 first, Embree 3 (Debian 12) otherwise; only backends/embree/ sees its headers.
+find_package(embree 3 REQUIRED)
+add_library(sphereflake_embree STATIC embree/embree_api.cpp embree/embree_backend.cpp)
+target_link_libraries(sphereflake_embree PUBLIC sphereflake::core PRIVATE embree)
+target_link_libraries(sphereflake_backends PUBLIC sphereflake_embree)

@@ -2,22 +2,45 @@
 
 #include <vector>
 
+#include <stdexcept>
+#include <utility>
+
 #include "backends/bruteforce/bruteforce.h"
+#include "backends/embree/embree_backend.h"
 #include "backends/skiparray-2005/skiparray_2005.h"
 #include "backends/skiparray/skiparray.h"
 
 namespace sphereflake {
 namespace {
 
+/// An entry for a backend that takes no options.
 template <typename B>
 BackendInfo entry(std::string key, std::string description, int max_level,
                   std::string oracle = "") {
-    return BackendInfo{std::move(key),
-                       std::move(description),
-                       max_level,
-                       &B::estimate_bytes,
-                       [] { return std::make_unique<B>(); },
-                       std::move(oracle)};
+    auto create = [key](const std::string& options) -> std::unique_ptr<Backend> {
+        if (!options.empty())
+            throw std::invalid_argument("backend '" + key + "' takes no options, got '" +
+                                        options + "'");
+        return std::make_unique<B>();
+    };
+    return BackendInfo{std::move(key), std::move(description), max_level, &B::estimate_bytes,
+                       std::move(create), std::move(oracle)};
+}
+
+/// An entry for an Embree backend: its options are Embree's build settings.
+template <typename B>
+BackendInfo embree_entry(std::string key, std::string description, std::string oracle) {
+    auto create = [](const std::string& options) -> std::unique_ptr<Backend> {
+        return std::make_unique<B>(parse_embree_options(options));
+    };
+    return BackendInfo{std::move(key), std::move(description), kMaxFlakeLevel,
+                       &B::estimate_bytes, std::move(create), std::move(oracle)};
+}
+
+std::pair<std::string_view, std::string> split_spec(std::string_view spec) {
+    const auto colon = spec.find(':');
+    if (colon == std::string_view::npos) return {spec, ""};
+    return {spec.substr(0, colon), std::string(spec.substr(colon + 1))};
 }
 
 }  // namespace
@@ -32,6 +55,14 @@ std::span<const BackendInfo> backend_registry() {
                              "the 2005 program's 72-byte double skip array, bit-exact with "
                              "its pictures",
                              kMaxFlakeLevel, "bruteforce-2005"),
+        embree_entry<EmbreeUser>("embree-user",
+                                 "Embree user geometry calling the shared robust sphere test "
+                                 "(bit-identical to skiparray)",
+                                 "bruteforce"),
+        embree_entry<EmbreeSpheres>("embree-spheres",
+                                    "Embree's built-in spheres and its own intersector "
+                                    "(what a user would pick instead)",
+                                    ""),
         entry<BruteForceFloat>("bruteforce",
                                "every sphere for every ray, robust float test (oracle; "
                                "levels 1-5)",
@@ -44,10 +75,28 @@ std::span<const BackendInfo> backend_registry() {
     return registry;
 }
 
-const BackendInfo* find_backend(std::string_view key) {
+const BackendInfo* find_backend(std::string_view spec) {
+    const std::string_view key = split_spec(spec).first;
     for (const BackendInfo& info : backend_registry())
         if (info.key == key) return &info;
     return nullptr;
+}
+
+std::unique_ptr<Backend> create_backend(std::string_view spec) {
+    const BackendInfo* info = find_backend(spec);
+    if (!info)
+        throw std::invalid_argument("unknown backend '" + std::string(split_spec(spec).first) +
+                                    "'; known: " + backend_keys());
+    return info->create(split_spec(spec).second);
+}
+
+std::string check_backend_spec(std::string_view spec) {
+    try {
+        create_backend(spec);  // unbuilt backends allocate nothing
+        return "";
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
 }
 
 std::string backend_keys() {

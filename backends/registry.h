@@ -12,8 +12,16 @@ namespace sphereflake {
 /// All backends, the default first.
 std::span<const BackendInfo> backend_registry();
 
-/// The entry for `key`, or nullptr.
-const BackendInfo* find_backend(std::string_view key);
+/// The entry for a spec's key (what precedes any ':'), or nullptr.
+const BackendInfo* find_backend(std::string_view spec);
+
+/// A new backend for `spec`; throws std::invalid_argument naming an unknown key (with the
+/// known ones) or a bad option (with the allowed ones).
+std::unique_ptr<Backend> create_backend(std::string_view spec);
+
+/// The message create_backend() would throw for `spec`, or "" when it is good. Cheap: no
+/// backend is built.
+std::string check_backend_spec(std::string_view spec);
 
 /// "a, b, c": the known keys, for error messages.
 std::string backend_keys();

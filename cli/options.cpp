@@ -52,12 +52,9 @@ void add_render_options(CLI::App& command, RenderOptions& o) {
             },
             ""))
         ->capture_default_str();
-    command.add_option("--backend", o.backend, "Backend key (see 'sphereflake backends')")
+    command.add_option("--backend", o.backend, "Backend key, optionally with options: embree-user:quality=high,compact")
         ->check(CLI::Validator(
-            [](std::string& key) -> std::string {
-                if (find_backend(key)) return "";
-                return "unknown backend '" + key + "'; known: " + backend_keys();
-            },
+            [](std::string& spec) -> std::string { return check_backend_spec(spec); },
             ""))
         ->capture_default_str();
     command.add_option("--threads", o.threads, "Worker threads; 0 means all cores")

@@ -131,7 +131,7 @@ int run_render(RenderOptions& o) {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                               static_cast<std::size_t>(threads));
 
-    std::unique_ptr<Backend> backend = info.create();
+    std::unique_ptr<Backend> backend = create_backend(o.backend);
     backend->build(o.level);
 
     TerminalProgress progress;

@@ -53,13 +53,16 @@ class Backend {
     BuildStats stats_;
 };
 
-/// A registry entry: one lowercase key per backend.
+/// A registry entry: one lowercase key per backend. A backend spec is the key, optionally
+/// followed by ":" and options, e.g. "embree-user:quality=high,compact".
 struct BackendInfo {
     std::string key;
     std::string description;
     int max_level;  ///< the deepest level the backend accepts at all (memory is checked apart)
     std::function<std::uint64_t(int level)> estimate_bytes;  ///< memory build() will take
-    std::function<std::unique_ptr<Backend>()> create;
+    /// A new, unbuilt backend; `options` is what followed "key:" (throws
+    /// std::invalid_argument, naming what is allowed, for options it does not take).
+    std::function<std::unique_ptr<Backend>(const std::string& options)> create;
     /// The oracle whose answers this backend must match exactly (same sphere, same
     /// distance), or empty where there is none (the oracles themselves).
     std::string oracle;

@@ -9,6 +9,7 @@ add_executable(sphereflake_test
     camera_test.cpp
     cli_test.cpp
     conformance_test.cpp
+    embree_test.cpp
     generator_test.cpp
     image_io_test.cpp
     reference_image_test.cpp

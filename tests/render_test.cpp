@@ -55,7 +55,8 @@ TEST_P(EveryBackend, CountsRaysAndBuildStats) {
     const auto backend = test::build_backend(GetParam(), 3);
     EXPECT_EQ(backend->stats().sphere_count, 91u);
     EXPECT_GT(backend->stats().memory_bytes, 0u);
-    EXPECT_EQ(backend->stats().memory_bytes, find_backend(GetParam())->estimate_bytes(3));
+    // The memory guard relies on the estimate being an upper bound.
+    EXPECT_LE(backend->stats().memory_bytes, find_backend(GetParam())->estimate_bytes(3));
     const RenderResult result = render(*backend, View{64, 48, 16});
     EXPECT_EQ(result.stats.primary_rays, 64u * 48u * 16u);
     EXPECT_GT(result.stats.shadow_rays, 0u);

@@ -18,9 +18,7 @@ std::string reference_dir() {
 }
 
 std::unique_ptr<Backend> build_backend(const std::string& key, int level) {
-    const BackendInfo* info = find_backend(key);
-    if (!info) throw std::invalid_argument("no backend " + key);
-    std::unique_ptr<Backend> backend = info->create();
+    std::unique_ptr<Backend> backend = create_backend(key);
     backend->build(level);
     return backend;
 }

@@ -1,0 +1,59 @@
+#pragma once
+// embree-user and embree-spheres: the flake traced by Embree. Only this folder includes
+// Embree headers; embree_api.cpp holds every call that differs between Embree 3 and 4.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "core/backend.h"
+
+namespace sphereflake {
+
+/// Embree's build settings, from the options after the key ("quality=high,compact").
+struct EmbreeOptions {
+    enum class Quality { kLow, kMedium, kHigh } quality = Quality::kMedium;
+    bool compact = false;
+    bool robust = false;
+};
+
+/// Parses "quality=low|medium|high", "compact", "robust", comma-separated; throws
+/// std::invalid_argument naming the bad part and what is allowed.
+EmbreeOptions parse_embree_options(const std::string& text);
+
+/// How the spheres reach Embree.
+enum class EmbreeGeometry {
+    kUser,     ///< user geometry: our bounds, intersect and occluded callbacks
+    kSpheres,  ///< Embree's built-in RTC_GEOMETRY_TYPE_SPHERE_POINT and its intersector
+};
+
+class EmbreeScene;  // the Embree device and scene (embree_api.h)
+
+template <EmbreeGeometry G>
+class EmbreeBackend final : public Backend {
+public:
+    explicit EmbreeBackend(EmbreeOptions options);
+    ~EmbreeBackend() override;
+
+    static std::uint64_t estimate_bytes(int level);
+
+    void intersect(std::span<const Ray> rays, std::span<Hit> hits) const override;
+    void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const override;
+
+private:
+    BuildStats build_structure(int level) override;
+
+    EmbreeOptions options_;
+    std::vector<glm::vec4> spheres_;  ///< centre and radius, the floats skiparray stores
+    std::unique_ptr<EmbreeScene> scene_;
+};
+
+extern template class EmbreeBackend<EmbreeGeometry::kUser>;
+extern template class EmbreeBackend<EmbreeGeometry::kSpheres>;
+using EmbreeUser = EmbreeBackend<EmbreeGeometry::kUser>;
+using EmbreeSpheres = EmbreeBackend<EmbreeGeometry::kSpheres>;
+
+}  // namespace sphereflake

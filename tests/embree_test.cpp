@@ -1,0 +1,61 @@
+// The Embree backends against the skip array: user geometry to the bit, built-in spheres
+// within a measured tolerance.
+
+#include <gtest/gtest.h>
+
+#include "backends/registry.h"
+#include "tests/test_support.h"
+
+namespace sphereflake {
+namespace {
+
+std::size_t differing_pixels(const Image& a, const Image& b) {
+    const auto pa = a.pixels_8bit(), pb = b.pixels_8bit();
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i) n += pa[i] != pb[i];
+    return n;
+}
+
+// One sphere test, one tie rule: the same picture to the last bit, at every level.
+TEST(Embree, UserGeometryIsBitIdenticalToSkipArray) {
+    for (int level = 1; level <= 8; ++level) {
+        const View view{level <= 6 ? 160 : 96, level <= 6 ? 120 : 96, level == 8 ? 1 : 4};
+        const Image ours = test::render_with("skiparray", level, view);
+        const Image embree = test::render_with("embree-user", level, view);
+        for (std::size_t i = 0; i < ours.mean.size(); ++i)
+            ASSERT_EQ(ours.mean[i], embree.mean[i]) << "level " << level << " pixel " << i;
+    }
+}
+
+// Embree's own sphere intersector is a different computation; measured at 512^2: see
+// docs/reproducibility.md. Allowed: 0.1% of pixels.
+TEST(Embree, BuiltInSpheresWithinATenthOfAPercentOfSkipArray) {
+    for (int level = 4; level <= 6; ++level) {
+        const View view{512, 512, 4};
+        const Image ours = test::render_with("skiparray", level, view);
+        const Image embree = test::render_with("embree-spheres", level, view);
+        const std::size_t n = differing_pixels(ours, embree);
+        std::printf("embree-spheres level %d: %zu of %zu pixels differ from skiparray\n", level,
+                    n, ours.mean.size());
+        EXPECT_LE(n, ours.mean.size() / 1000) << "level " << level;
+    }
+}
+
+TEST(Embree, OptionsAreCheckedAndListed) {
+    EXPECT_EQ(check_backend_spec("embree-user:quality=high,compact"), "");
+    EXPECT_EQ(check_backend_spec("embree-spheres:quality=low,robust"), "");
+    EXPECT_NE(check_backend_spec("embree-user:quality=best").find("quality=low|medium|high"),
+              std::string::npos);
+    EXPECT_NE(check_backend_spec("embree-user:fast").find("'fast'"), std::string::npos);
+    EXPECT_NE(check_backend_spec("skiparray:compact").find("takes no options"),
+              std::string::npos);
+    // Each setting builds and traces the same picture (user geometry: ours is the test).
+    const View view{64, 64, 1};
+    const Image plain = test::render_with("embree-user", 4, view);
+    for (const char* spec : {"embree-user:quality=low", "embree-user:quality=high,compact",
+                             "embree-user:robust"})
+        EXPECT_EQ(differing_pixels(plain, test::render_with(spec, 4, view)), 0u) << spec;
+}
+
+}  // namespace
+}  // namespace sphereflake
