@@ -23,8 +23,8 @@ BackendInfo entry(std::string key, std::string description, int max_level,
                                         options + "'");
         return std::make_unique<B>();
     };
-    return BackendInfo{std::move(key), std::move(description), max_level, &B::estimate_bytes,
-                       std::move(create), std::move(oracle)};
+    return BackendInfo{std::move(key),     std::move(description), max_level,
+                       &B::estimate_bytes, std::move(create),      std::move(oracle)};
 }
 
 /// An entry for an Embree backend: its options are Embree's build settings.
@@ -33,8 +33,8 @@ BackendInfo embree_entry(std::string key, std::string description, std::string o
     auto create = [](const std::string& options) -> std::unique_ptr<Backend> {
         return std::make_unique<B>(parse_embree_options(options));
     };
-    return BackendInfo{std::move(key), std::move(description), kMaxFlakeLevel,
-                       &B::estimate_bytes, std::move(create), std::move(oracle)};
+    return BackendInfo{std::move(key),     std::move(description), kMaxFlakeLevel,
+                       &B::estimate_bytes, std::move(create),      std::move(oracle)};
 }
 
 std::pair<std::string_view, std::string> split_spec(std::string_view spec) {

@@ -32,6 +32,26 @@ int main(int argc, char** argv) {
     CLI::App* render_cmd = app.add_subcommand("render", "Build a backend and render the flake");
     add_render_options(*render_cmd, render);
 
+    CompareOptions compare;
+    CLI::App* compare_cmd = app.add_subcommand(
+        "compare", "Render one view with several backends; compare pixels and speed");
+    add_view_options(*compare_cmd, compare.render);
+    compare_cmd->add_option("--backends", compare.backends,
+                            "Comma-separated backend specs (default: all that fit)");
+    compare_cmd->add_option("--out-dir", compare.out_dir, "Folder for pictures and differences")
+        ->capture_default_str();
+    add_tolerance_options(*compare_cmd, compare.tolerance);
+    compare_cmd->add_option("--json", compare.json_path, "Also write the table as JSON");
+    compare_cmd->add_flag("--quiet", compare.quiet, "Print no table");
+
+    DiffOptions diff;
+    CLI::App* diff_cmd =
+        app.add_subcommand("diff", "Compare two image files (exit 1 when outside tolerance)");
+    diff_cmd->add_option("A", diff.a, "First image (e.g. the golden one)")->required();
+    diff_cmd->add_option("B", diff.b, "Second image")->required();
+    add_tolerance_options(*diff_cmd, diff.tolerance);
+    diff_cmd->add_option("-o,--output", diff.difference_png, "Write the difference picture");
+
     CLI::App* backends_cmd = app.add_subcommand("backends", "List backend keys");
 
     int info_level = 6;
@@ -53,6 +73,8 @@ int main(int argc, char** argv) {
 
     try {
         if (render_cmd->parsed()) return run_render(render);
+        if (compare_cmd->parsed()) return run_compare(compare);
+        if (diff_cmd->parsed()) return run_diff(diff);
         if (backends_cmd->parsed()) return run_backends();
         if (info_cmd->parsed()) return run_info(info_level);
     } catch (const UsageError& e) {

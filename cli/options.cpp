@@ -39,7 +39,7 @@ void add_level_option(CLI::App& command, int& level) {
         ->capture_default_str();
 }
 
-void add_render_options(CLI::App& command, RenderOptions& o) {
+void add_view_options(CLI::App& command, RenderOptions& o) {
     add_level_option(command, o.level);
     command.add_option("--size", o.size, "Image size: W (square) or WxH, at most 65536")
         ->capture_default_str();
@@ -52,13 +52,18 @@ void add_render_options(CLI::App& command, RenderOptions& o) {
             },
             ""))
         ->capture_default_str();
-    command.add_option("--backend", o.backend, "Backend key, optionally with options: embree-user:quality=high,compact")
-        ->check(CLI::Validator(
-            [](std::string& spec) -> std::string { return check_backend_spec(spec); },
-            ""))
-        ->capture_default_str();
     command.add_option("--threads", o.threads, "Worker threads; 0 means all cores")
         ->check(whole_number_in(0, 4096, " (0 = all cores)"))
+        ->capture_default_str();
+}
+
+void add_render_options(CLI::App& command, RenderOptions& o) {
+    add_view_options(command, o);
+    command
+        .add_option("--backend", o.backend,
+                    "Backend key, optionally with options: embree-user:quality=high,compact")
+        ->check(CLI::Validator(
+            [](std::string& spec) -> std::string { return check_backend_spec(spec); }, ""))
         ->capture_default_str();
     command.add_option("-o,--output", o.output, "Image file: .png .pgm .ppm .tif .exr")
         ->capture_default_str();
@@ -79,6 +84,19 @@ void parse_size(const std::string& text, View& view) {
                          std::to_string(kMaxImageSide) + ", got '" + text + "'");
     view.width = static_cast<int>(*width);
     view.height = static_cast<int>(*height);
+}
+
+void add_tolerance_options(CLI::App& command, Tolerance& t) {
+    command
+        .add_option("--fail", t.fail,
+                    "A pixel fails when it differs by more than this fraction of full scale")
+        ->check(CLI::Range(0.0, 1.0))
+        ->capture_default_str();
+    command
+        .add_option("--fail-percent", t.fail_percent,
+                    "Share of failing pixels allowed, in percent")
+        ->check(CLI::Range(0.0, 100.0))
+        ->capture_default_str();
 }
 
 void finish_render_options(RenderOptions& o) {

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/camera.h"
+#include "core/image_compare.h"
 
 namespace sphereflake::cli {
 
@@ -25,6 +26,12 @@ struct RenderOptions {
 
 /// Adds --level to `command`, bound to `level`, accepting 1 to kMaxFlakeLevel.
 void add_level_option(CLI::App& command, int& level);
+
+/// Adds what every rendering command takes: level, size, spp, threads.
+void add_view_options(CLI::App& command, RenderOptions& options);
+
+/// Adds --fail and --fail-percent (idiff's meaning).
+void add_tolerance_options(CLI::App& command, Tolerance& tolerance);
 
 /// Adds the render options (level, size, spp, backend, threads, -o, --stats, --quiet).
 void add_render_options(CLI::App& command, RenderOptions& options);

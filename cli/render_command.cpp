@@ -17,6 +17,7 @@
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "cli/format.h"
+#include "cli/render_job.h"
 #include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "core/memory.h"
@@ -52,19 +53,6 @@ void check_stats_path(const std::string& path) {
         ::access(dir.c_str(), W_OK) != 0)
         throw UsageError("--stats: cannot write '" + path +
                          "': it must be a file in an existing, writable directory");
-}
-
-/// Refuses, before anything is allocated, a level whose structure would not fit in memory.
-void check_memory(const BackendInfo& backend, const RenderOptions& o) {
-    const std::uint64_t pixels = std::uint64_t(o.view.width) * std::uint64_t(o.view.height);
-    // The double means, plus the 8-bit or float copy made for the file.
-    const std::uint64_t needed = backend.estimate_bytes(o.level) + pixels * (8 + 4);
-    const auto available = available_memory_bytes();
-    if (available && needed > *available)
-        throw RuntimeFailure("level " + std::to_string(o.level) + " with backend '" +
-                             backend.key + "' at " + o.size + " needs about " +
-                             format_bytes(needed) + " but only " + format_bytes(*available) +
-                             " of memory is available");
 }
 
 std::uint64_t peak_rss_bytes() {
@@ -124,8 +112,7 @@ int run_render(RenderOptions& o) {
         throw UsageError(std::string("-o: ") + e.what());
     }
     if (!o.stats_path.empty()) check_stats_path(o.stats_path);
-    const BackendInfo& info = *find_backend(o.backend);
-    check_memory(info, o);
+    check_memory(*find_backend(o.backend), o.level, o.view);
 
     const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism,

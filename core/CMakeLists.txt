@@ -5,6 +5,7 @@ add_library(sphereflake_core STATIC
     flake.cpp
     float_ray.cpp
     image.cpp
+    image_compare.cpp
     image_io.cpp
     memory.cpp
     renderer.cpp

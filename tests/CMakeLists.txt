@@ -7,7 +7,9 @@ set(SPHEREFLAKE_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference"
 
 add_executable(sphereflake_test
     camera_test.cpp
+    cli_runner.cpp
     cli_test.cpp
+    compare_test.cpp
     conformance_test.cpp
     embree_test.cpp
     generator_test.cpp

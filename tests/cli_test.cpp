@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/cli_runner.h"
 #include "tests/test_support.h"
 
 namespace sphereflake {
@@ -20,38 +21,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-    int exit_code;
-    std::string out, err;
-};
-
-std::string read_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
-std::string quoted(const std::string& arg) {
-    std::string q = "'";
-    for (char c : arg) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    return q + "'";
-}
-
-/// Runs the sphereflake binary in `dir` with `args`, capturing both streams.
-CliRun run_cli(const fs::path& dir, const std::vector<std::string>& args) {
-    std::string command = "cd " + quoted(dir.string()) + " && " + quoted(SPHEREFLAKE_CLI);
-    for (const std::string& a : args) command += " " + quoted(a);
-    const fs::path out = dir / ".out", err = dir / ".err";
-    command += " >" + quoted(out.string()) + " 2>" + quoted(err.string()) + " </dev/null";
-    const int status = std::system(command.c_str());
-    CliRun run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};
-    fs::remove(out);
-    fs::remove(err);
-    return run;
-}
-
-std::size_t line_count(const std::string& text) {
-    return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-}
+using test::CliRun;
+using test::line_count;
+using test::read_text;
+using test::run_cli;
 
 class CliTest : public testing::Test {
   protected:

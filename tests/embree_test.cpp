@@ -52,8 +52,8 @@ TEST(Embree, OptionsAreCheckedAndListed) {
     // Each setting builds and traces the same picture (user geometry: ours is the test).
     const View view{64, 64, 1};
     const Image plain = test::render_with("embree-user", 4, view);
-    for (const char* spec : {"embree-user:quality=low", "embree-user:quality=high,compact",
-                             "embree-user:robust"})
+    for (const char* spec :
+         {"embree-user:quality=low", "embree-user:quality=high,compact", "embree-user:robust"})
         EXPECT_EQ(differing_pixels(plain, test::render_with(spec, 4, view)), 0u) << spec;
 }
 

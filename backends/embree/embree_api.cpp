@@ -28,7 +28,8 @@ struct UserGeometry {
 
 // Bounds rounded outwards, so that a float box holds the float sphere.
 void user_bounds(const RTCBoundsFunctionArguments* args) {
-    const glm::vec4& s = static_cast<const UserGeometry*>(args->geometryUserPtr)->spheres[args->primID];
+    const glm::vec4& s =
+        static_cast<const UserGeometry*>(args->geometryUserPtr)->spheres[args->primID];
     RTCBounds* b = args->bounds_o;
     b->lower_x = std::nextafter(s.x - s.w, -INFINITY);
     b->lower_y = std::nextafter(s.y - s.w, -INFINITY);
@@ -43,7 +44,8 @@ void user_bounds(const RTCBoundsFunctionArguments* args) {
 float user_hit(const RTCIntersectFunctionNArguments* args, const RTCRay& ray) {
     const glm::vec4& s =
         static_cast<const UserGeometry*>(args->geometryUserPtr)->spheres[args->primID];
-    const glm::vec3 origin(ray.org_x, ray.org_y, ray.org_z), dir(ray.dir_x, ray.dir_y, ray.dir_z);
+    const glm::vec3 origin(ray.org_x, ray.org_y, ray.org_z),
+        dir(ray.dir_x, ray.dir_y, ray.dir_z);
     return sphere_hit(project_center(origin, dir, glm::vec3(s)), s.w, ray.tnear,
                       std::nextafter(ray.tfar, INFINITY));
 }
@@ -67,10 +69,9 @@ void user_intersect(const RTCIntersectFunctionNArguments* args) {
 void user_occluded(const RTCOccludedFunctionNArguments* args) {
     if (!args->valid[0] || args->primID == ignored(args->context)) return;
     RTCRay& ray = *reinterpret_cast<RTCRay*>(args->ray);
-    RTCIntersectFunctionNArguments as_intersect{args->valid,   args->geometryUserPtr,
-                                                args->primID,  args->context,
-                                                nullptr,       args->N,
-                                                args->geomID};
+    RTCIntersectFunctionNArguments as_intersect{
+        args->valid, args->geometryUserPtr, args->primID, args->context, nullptr,
+        args->N,     args->geomID};
     const float t = user_hit(&as_intersect, ray);
     if (t < ray.tfar) ray.tfar = -INFINITY;  // Embree's mark for "occluded"
 }
@@ -82,9 +83,12 @@ void skip_ignored_sphere(const RTCFilterFunctionNArguments* args) {
 
 RTCBuildQuality to_rtc(EmbreeOptions::Quality q) {
     switch (q) {
-        case EmbreeOptions::Quality::kLow: return RTC_BUILD_QUALITY_LOW;
-        case EmbreeOptions::Quality::kMedium: return RTC_BUILD_QUALITY_MEDIUM;
-        case EmbreeOptions::Quality::kHigh: return RTC_BUILD_QUALITY_HIGH;
+        case EmbreeOptions::Quality::kLow:
+            return RTC_BUILD_QUALITY_LOW;
+        case EmbreeOptions::Quality::kMedium:
+            return RTC_BUILD_QUALITY_MEDIUM;
+        case EmbreeOptions::Quality::kHigh:
+            return RTC_BUILD_QUALITY_HIGH;
     }
     return RTC_BUILD_QUALITY_MEDIUM;
 }
@@ -138,8 +142,9 @@ EmbreeScene::EmbreeScene(EmbreeGeometry geometry, const EmbreeOptions& options,
 
     m.scene = rtcNewScene(m.device);
     rtcSetSceneBuildQuality(m.scene, to_rtc(options.quality));
-    rtcSetSceneFlags(m.scene, (options.compact ? RTC_SCENE_FLAG_COMPACT : RTC_SCENE_FLAG_NONE) |
-                                  (options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE));
+    rtcSetSceneFlags(m.scene,
+                     (options.compact ? RTC_SCENE_FLAG_COMPACT : RTC_SCENE_FLAG_NONE) |
+                         (options.robust ? RTC_SCENE_FLAG_ROBUST : RTC_SCENE_FLAG_NONE));
 
     RTCGeometry g;
     if (geometry == EmbreeGeometry::kUser) {

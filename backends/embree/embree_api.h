@@ -28,7 +28,7 @@ struct EmbreeAnswer {
 
 /// Device plus committed scene holding the spheres as one geometry.
 class EmbreeScene {
-public:
+  public:
     /// `spheres` must outlive the scene (user callbacks and Embree's buffer read it).
     EmbreeScene(EmbreeGeometry geometry, const EmbreeOptions& options,
                 std::span<const glm::vec4> spheres);
@@ -42,7 +42,7 @@ public:
     /// Bytes Embree reports for its BVH and buffers (device memory monitor).
     std::uint64_t memory_bytes() const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -34,7 +34,7 @@ class EmbreeScene;  // the Embree device and scene (embree_api.h)
 
 template <EmbreeGeometry G>
 class EmbreeBackend final : public Backend {
-public:
+  public:
     explicit EmbreeBackend(EmbreeOptions options);
     ~EmbreeBackend() override;
 
@@ -43,7 +43,7 @@ public:
     void intersect(std::span<const Ray> rays, std::span<Hit> hits) const override;
     void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const override;
 
-private:
+  private:
     BuildStats build_structure(int level) override;
 
     EmbreeOptions options_;

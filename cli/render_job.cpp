@@ -1,0 +1,34 @@
+#include "cli/render_job.h"
+
+#include "cli/exit_codes.h"
+#include "cli/format.h"
+#include "core/memory.h"
+
+namespace sphereflake::cli {
+namespace {
+
+std::uint64_t bytes_needed(const BackendInfo& backend, int level, const View& view) {
+    const std::uint64_t pixels = std::uint64_t(view.width) * std::uint64_t(view.height);
+    // The double means, plus the 8-bit or float copy made for the file.
+    return backend.estimate_bytes(level) + pixels * (8 + 4);
+}
+
+}  // namespace
+
+bool fits_in_memory(const BackendInfo& backend, int level, const View& view) {
+    const auto available = available_memory_bytes();
+    return !available || bytes_needed(backend, level, view) <= *available;
+}
+
+void check_memory(const BackendInfo& backend, int level, const View& view) {
+    const auto available = available_memory_bytes();
+    const std::uint64_t needed = bytes_needed(backend, level, view);
+    if (available && needed > *available)
+        throw RuntimeFailure("level " + std::to_string(level) + " with backend '" +
+                             backend.key + "' at " + std::to_string(view.width) + "x" +
+                             std::to_string(view.height) + " needs about " +
+                             format_bytes(needed) + " but only " + format_bytes(*available) +
+                             " of memory is available");
+}
+
+}  // namespace sphereflake::cli

@@ -1,0 +1,16 @@
+#pragma once
+// What the rendering commands share: the memory guard.
+
+#include "core/backend.h"
+#include "core/camera.h"
+
+namespace sphereflake::cli {
+
+/// Refuses, before anything is allocated, a level whose structure (plus the picture) would
+/// not fit in the memory available: a RuntimeFailure that names both numbers.
+void check_memory(const BackendInfo& backend, int level, const View& view);
+
+/// True when check_memory() would pass.
+bool fits_in_memory(const BackendInfo& backend, int level, const View& view);
+
+}  // namespace sphereflake::cli
