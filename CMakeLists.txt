@@ -31,7 +31,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 # Flags every target carries. Exact pictures are promised, so floating-point contraction
-# stays off (an FMA changes rounding) and -ffast-math is never used.
+# stays off (an FMA changes rounding) and fast-math is never enabled.
 add_library(sphereflake_flags INTERFACE)
 add_library(sphereflake::flags ALIAS sphereflake_flags)
 # -Wno-restrict: GCC 12 reports std::string concatenation falsely (GCC bug 105329).
