@@ -93,6 +93,9 @@ std::vector<ConformanceCase> conformance_cases() {
     for (const BackendInfo& info : backend_registry())
         if (!info.oracle.empty())
             for (int level = 1; level <= 5; ++level) cases.push_back({info.key, level});
+    // The stream path hands the callbacks several rays at once. (The packet paths are left
+    // out: their any-hit answers disagree on rays with a finite segment, see comparing.md.)
+    cases.push_back({"embree-user:path=stream", 4});
     return cases;
 }
 

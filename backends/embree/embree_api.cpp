@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <embree3/rtcore.h>
 
@@ -12,15 +13,8 @@
 namespace sphereflake {
 namespace {
 
-/// The intersect context, extended with the sphere a shadow ray leaves.
-struct SphereContext {
-    RTCIntersectContext base;
-    std::uint32_t ignore_sphere;
-};
-
-const std::uint32_t& ignored(const RTCIntersectContext* context) {
-    return reinterpret_cast<const SphereContext*>(context)->ignore_sphere;
-}
+// The sphere a shadow ray leaves travels in the ray's id field, which every query path
+// (single rays, packets, streams) carries per ray.
 
 struct UserGeometry {
     const glm::vec4* spheres;
@@ -39,46 +33,56 @@ void user_bounds(const RTCBoundsFunctionArguments* args) {
     b->upper_z = std::nextafter(s.z + s.w, INFINITY);
 }
 
-/// The shared robust test on the sphere `prim`, for a ray whose segment ends at `tfar`;
-/// a hit exactly at tfar counts too, so that the caller can break ties by id.
-float user_hit(const RTCIntersectFunctionNArguments* args, const RTCRay& ray) {
-    const glm::vec4& s =
-        static_cast<const UserGeometry*>(args->geometryUserPtr)->spheres[args->primID];
-    const glm::vec3 origin(ray.org_x, ray.org_y, ray.org_z),
-        dir(ray.dir_x, ray.dir_y, ray.dir_z);
-    return sphere_hit(project_center(origin, dir, glm::vec3(s)), s.w, ray.tnear,
-                      std::nextafter(ray.tfar, INFINITY));
+/// The shared robust test of sphere `prim` against lane i of a ray packet of size N; a hit
+/// exactly at tfar counts too, so that the caller can break ties by id.
+float user_hit(const void* user, unsigned prim, RTCRayN* ray, unsigned N, unsigned i) {
+    const glm::vec4& s = static_cast<const UserGeometry*>(user)->spheres[prim];
+    const glm::vec3 origin(RTCRayN_org_x(ray, N, i), RTCRayN_org_y(ray, N, i),
+                           RTCRayN_org_z(ray, N, i));
+    const glm::vec3 dir(RTCRayN_dir_x(ray, N, i), RTCRayN_dir_y(ray, N, i),
+                        RTCRayN_dir_z(ray, N, i));
+    return sphere_hit(project_center(origin, dir, glm::vec3(s)), s.w, RTCRayN_tnear(ray, N, i),
+                      std::nextafter(RTCRayN_tfar(ray, N, i), INFINITY));
 }
 
 void user_intersect(const RTCIntersectFunctionNArguments* args) {
-    if (!args->valid[0] || args->primID == ignored(args->context)) return;
-    RTCRayHit& rh = *reinterpret_cast<RTCRayHit*>(args->rayhit);  // N == 1: rtcIntersect1
-    const float t = user_hit(args, rh.ray);
-    // Nearest first, then the lowest id, as a depth-first walk in id order decides.
-    const bool nearer = t < rh.ray.tfar;
-    const bool tie = t == rh.ray.tfar && rh.hit.geomID != RTC_INVALID_GEOMETRY_ID &&
-                     args->primID < rh.hit.primID;
-    if (!nearer && !tie) return;
-    rh.ray.tfar = t;
-    rh.hit.primID = args->primID;
-    rh.hit.geomID = args->geomID;
-    rh.hit.Ng_x = rh.hit.Ng_y = rh.hit.Ng_z = 0;  // the normal comes from to_double_hit
-    rh.hit.u = rh.hit.v = 0;
+    RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
+    RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (!args->valid[i] || args->primID == RTCRayN_id(ray, args->N, i)) continue;
+        const float t = user_hit(args->geometryUserPtr, args->primID, ray, args->N, i);
+        float& tfar = RTCRayN_tfar(ray, args->N, i);
+        // Nearest first, then the lowest id, as a depth-first walk in id order decides.
+        const bool nearer = t < tfar;
+        const bool tie = t == tfar &&
+                         RTCHitN_geomID(hit, args->N, i) != RTC_INVALID_GEOMETRY_ID &&
+                         args->primID < RTCHitN_primID(hit, args->N, i);
+        if (!nearer && !tie) continue;
+        tfar = t;
+        RTCHitN_primID(hit, args->N, i) = args->primID;
+        RTCHitN_geomID(hit, args->N, i) = args->geomID;
+        RTCHitN_instID(hit, args->N, i, 0) = RTC_INVALID_GEOMETRY_ID;
+        RTCHitN_Ng_x(hit, args->N, i) = RTCHitN_Ng_y(hit, args->N, i) =
+            RTCHitN_Ng_z(hit, args->N, i) = 0;  // the normal comes from to_double_hit
+        RTCHitN_u(hit, args->N, i) = RTCHitN_v(hit, args->N, i) = 0;
+    }
 }
 
 void user_occluded(const RTCOccludedFunctionNArguments* args) {
-    if (!args->valid[0] || args->primID == ignored(args->context)) return;
-    RTCRay& ray = *reinterpret_cast<RTCRay*>(args->ray);
-    RTCIntersectFunctionNArguments as_intersect{
-        args->valid, args->geometryUserPtr, args->primID, args->context, nullptr,
-        args->N,     args->geomID};
-    const float t = user_hit(&as_intersect, ray);
-    if (t < ray.tfar) ray.tfar = -INFINITY;  // Embree's mark for "occluded"
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (!args->valid[i] || args->primID == RTCRayN_id(args->ray, args->N, i)) continue;
+        const float t = user_hit(args->geometryUserPtr, args->primID, args->ray, args->N, i);
+        float& tfar = RTCRayN_tfar(args->ray, args->N, i);
+        if (t < tfar) tfar = -INFINITY;  // Embree's mark for "occluded"
+    }
 }
 
 // Built-in spheres: a filter rejects the sphere a shadow ray leaves.
 void skip_ignored_sphere(const RTCFilterFunctionNArguments* args) {
-    if (RTCHitN_primID(args->hit, args->N, 0) == ignored(args->context)) args->valid[0] = 0;
+    for (unsigned i = 0; i < args->N; ++i)
+        if (args->valid[i] &&
+            RTCHitN_primID(args->hit, args->N, i) == RTCRayN_id(args->ray, args->N, i))
+            args->valid[i] = 0;
 }
 
 RTCBuildQuality to_rtc(EmbreeOptions::Quality q) {
@@ -102,7 +106,7 @@ RTCRay to_rtc(const FloatRay& r) {
     ray.mask = 0xFFFFFFFFu;
     ray.time = 0;
     ray.flags = 0;
-    ray.id = 0;
+    ray.id = r.ignore_sphere;
     return ray;
 }
 
@@ -114,6 +118,7 @@ struct EmbreeScene::Impl {
     UserGeometry user{};
     std::string error;
     std::atomic<std::int64_t> bytes{0};
+    EmbreeOptions::Path path = EmbreeOptions::Path::kSingle;
 
     void check() const {
         if (!error.empty()) throw EmbreeError("Embree: " + error);
@@ -124,6 +129,7 @@ EmbreeScene::EmbreeScene(EmbreeGeometry geometry, const EmbreeOptions& options,
                          std::span<const glm::vec4> spheres)
     : impl_(std::make_unique<Impl>()) {
     Impl& m = *impl_;
+    m.path = options.path;
     m.device = rtcNewDevice(nullptr);
     if (!m.device) throw EmbreeError("Embree: cannot create a device");
     rtcSetDeviceErrorFunction(
@@ -175,25 +181,149 @@ EmbreeScene::~EmbreeScene() {
     if (impl_->device) rtcReleaseDevice(impl_->device);
 }
 
-EmbreeAnswer EmbreeScene::intersect(const FloatRay& r) const {
-    SphereContext context{{}, r.ignore_sphere};
-    rtcInitIntersectContext(&context.base);
+namespace {
+
+RTCIntersectContext coherent_context() {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // tiles of neighbouring rays
+    return context;
+}
+
+RTCRayHit to_rtc_rayhit(const FloatRay& r) {
     RTCRayHit rh{};
     rh.ray = to_rtc(r);
-    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.primID = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(impl_->scene, &context.base, &rh);
+    rh.hit.geomID = rh.hit.primID = rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    return rh;
+}
+
+EmbreeAnswer answer(const RTCRayHit& rh) {
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {kNoSphere, INFINITY};
     return {rh.hit.primID, rh.ray.tfar};
 }
 
-bool EmbreeScene::occluded(const FloatRay& r) const {
-    SphereContext context{{}, r.ignore_sphere};
-    rtcInitIntersectContext(&context.base);
-    RTCRay ray = to_rtc(r);
-    rtcOccluded1(impl_->scene, &context.base, &ray);
-    return ray.tfar == -INFINITY;
+/// Lane l of a packet gets `r`; its hit starts as "none".
+template <int N>
+void set_lane(RTCRayNt<N>& p, const RTCRay& r, std::size_t l) {
+    p.org_x[l] = r.org_x, p.org_y[l] = r.org_y, p.org_z[l] = r.org_z, p.tnear[l] = r.tnear;
+    p.dir_x[l] = r.dir_x, p.dir_y[l] = r.dir_y, p.dir_z[l] = r.dir_z, p.time[l] = r.time;
+    p.tfar[l] = r.tfar, p.mask[l] = r.mask, p.id[l] = r.id, p.flags[l] = r.flags;
+}
+
+/// Packets of N rays (rtcIntersect4/8/16 or rtcOccluded4/8/16), lanes past the end invalid.
+template <int N, typename Intersect>
+void intersect_packets(std::span<const FloatRay> rays, std::span<EmbreeAnswer> out,
+                       Intersect&& call) {
+    for (std::size_t k0 = 0; k0 < rays.size(); k0 += N) {
+        const std::size_t n = std::min<std::size_t>(N, rays.size() - k0);
+        alignas(64) int valid[N];
+        alignas(64) RTCRayHitNt<N> packet;
+        for (std::size_t l = 0; l < N; ++l) {
+            valid[l] = l < n ? -1 : 0;
+            set_lane<N>(packet.ray, to_rtc(l < n ? rays[k0 + l] : rays[k0]), l);
+            packet.hit.geomID[l] = packet.hit.primID[l] = packet.hit.instID[0][l] =
+                RTC_INVALID_GEOMETRY_ID;
+        }
+        call(valid, packet);
+        for (std::size_t l = 0; l < n; ++l)
+            out[k0 + l] = packet.hit.geomID[l] == RTC_INVALID_GEOMETRY_ID
+                              ? EmbreeAnswer{kNoSphere, INFINITY}
+                              : EmbreeAnswer{packet.hit.primID[l], packet.ray.tfar[l]};
+    }
+}
+
+template <int N, typename Occluded>
+void occluded_packets(std::span<const FloatRay> rays, std::span<std::uint8_t> out,
+                      Occluded&& call) {
+    for (std::size_t k0 = 0; k0 < rays.size(); k0 += N) {
+        const std::size_t n = std::min<std::size_t>(N, rays.size() - k0);
+        alignas(64) int valid[N];
+        alignas(64) RTCRayNt<N> packet;
+        for (std::size_t l = 0; l < N; ++l) {
+            valid[l] = l < n ? -1 : 0;
+            set_lane<N>(packet, to_rtc(l < n ? rays[k0 + l] : rays[k0]), l);
+        }
+        call(valid, packet);
+        for (std::size_t l = 0; l < n; ++l) out[k0 + l] = packet.tfar[l] == -INFINITY;
+    }
+}
+
+}  // namespace
+
+void EmbreeScene::intersect(std::span<const FloatRay> rays, std::span<EmbreeAnswer> out) const {
+    RTCIntersectContext context = coherent_context();
+    RTCScene scene = impl_->scene;
+    switch (impl_->path) {
+        case EmbreeOptions::Path::kSingle:
+            for (std::size_t k = 0; k < rays.size(); ++k) {
+                RTCRayHit rh = to_rtc_rayhit(rays[k]);
+                rtcIntersect1(scene, &context, &rh);
+                out[k] = answer(rh);
+            }
+            break;
+        case EmbreeOptions::Path::kStream: {
+            std::vector<RTCRayHit> stream(rays.size());
+            for (std::size_t k = 0; k < rays.size(); ++k) stream[k] = to_rtc_rayhit(rays[k]);
+            rtcIntersect1M(scene, &context, stream.data(), static_cast<unsigned>(stream.size()),
+                           sizeof(RTCRayHit));
+            for (std::size_t k = 0; k < rays.size(); ++k) out[k] = answer(stream[k]);
+            break;
+        }
+        case EmbreeOptions::Path::kPacket4:
+            intersect_packets<4>(rays, out, [&](const int* valid, auto& p) {
+                rtcIntersect4(valid, scene, &context, reinterpret_cast<RTCRayHit4*>(&p));
+            });
+            break;
+        case EmbreeOptions::Path::kPacket8:
+            intersect_packets<8>(rays, out, [&](const int* valid, auto& p) {
+                rtcIntersect8(valid, scene, &context, reinterpret_cast<RTCRayHit8*>(&p));
+            });
+            break;
+        case EmbreeOptions::Path::kPacket16:
+            intersect_packets<16>(rays, out, [&](const int* valid, auto& p) {
+                rtcIntersect16(valid, scene, &context, reinterpret_cast<RTCRayHit16*>(&p));
+            });
+            break;
+    }
+    impl_->check();
+}
+
+void EmbreeScene::occluded(std::span<const FloatRay> rays, std::span<std::uint8_t> out) const {
+    RTCIntersectContext context = coherent_context();
+    RTCScene scene = impl_->scene;
+    switch (impl_->path) {
+        case EmbreeOptions::Path::kSingle:
+            for (std::size_t k = 0; k < rays.size(); ++k) {
+                RTCRay ray = to_rtc(rays[k]);
+                rtcOccluded1(scene, &context, &ray);
+                out[k] = ray.tfar == -INFINITY;
+            }
+            break;
+        case EmbreeOptions::Path::kStream: {
+            std::vector<RTCRay> stream(rays.size());
+            for (std::size_t k = 0; k < rays.size(); ++k) stream[k] = to_rtc(rays[k]);
+            rtcOccluded1M(scene, &context, stream.data(), static_cast<unsigned>(stream.size()),
+                          sizeof(RTCRay));
+            for (std::size_t k = 0; k < rays.size(); ++k) out[k] = stream[k].tfar == -INFINITY;
+            break;
+        }
+        case EmbreeOptions::Path::kPacket4:
+            occluded_packets<4>(rays, out, [&](const int* valid, auto& p) {
+                rtcOccluded4(valid, scene, &context, reinterpret_cast<RTCRay4*>(&p));
+            });
+            break;
+        case EmbreeOptions::Path::kPacket8:
+            occluded_packets<8>(rays, out, [&](const int* valid, auto& p) {
+                rtcOccluded8(valid, scene, &context, reinterpret_cast<RTCRay8*>(&p));
+            });
+            break;
+        case EmbreeOptions::Path::kPacket16:
+            occluded_packets<16>(rays, out, [&](const int* valid, auto& p) {
+                rtcOccluded16(valid, scene, &context, reinterpret_cast<RTCRay16*>(&p));
+            });
+            break;
+    }
+    impl_->check();
 }
 
 std::uint64_t EmbreeScene::memory_bytes() const {

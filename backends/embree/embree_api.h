@@ -36,8 +36,10 @@ class EmbreeScene {
     EmbreeScene(const EmbreeScene&) = delete;
     EmbreeScene& operator=(const EmbreeScene&) = delete;
 
-    EmbreeAnswer intersect(const FloatRay& ray) const;
-    bool occluded(const FloatRay& ray) const;
+    /// Closest hits of traceable float rays, by the query path the options chose.
+    void intersect(std::span<const FloatRay> rays, std::span<EmbreeAnswer> out) const;
+    /// Any-hit answers (1 = occluded) of traceable float rays.
+    void occluded(std::span<const FloatRay> rays, std::span<std::uint8_t> out) const;
 
     /// Bytes Embree reports for its BVH and buffers (device memory monitor).
     std::uint64_t memory_bytes() const;

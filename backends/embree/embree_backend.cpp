@@ -1,7 +1,9 @@
 #include "backends/embree/embree_backend.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "backends/embree/embree_api.h"
 #include "core/flake.h"
@@ -20,13 +22,25 @@ EmbreeOptions parse_embree_options(const std::string& text) {
             options.quality = EmbreeOptions::Quality::kMedium;
         else if (part == "quality=high")
             options.quality = EmbreeOptions::Quality::kHigh;
+        else if (part == "path=1")
+            options.path = EmbreeOptions::Path::kSingle;
+        else if (part == "path=4")
+            options.path = EmbreeOptions::Path::kPacket4;
+        else if (part == "path=8")
+            options.path = EmbreeOptions::Path::kPacket8;
+        else if (part == "path=16")
+            options.path = EmbreeOptions::Path::kPacket16;
+        else if (part == "path=stream")
+            options.path = EmbreeOptions::Path::kStream;
         else if (part == "compact")
             options.compact = true;
         else if (part == "robust")
             options.robust = true;
         else
-            throw std::invalid_argument("unknown Embree option '" + part +
-                                        "'; allowed: quality=low|medium|high, compact, robust");
+            throw std::invalid_argument(
+                "unknown Embree option '" + part +
+                "'; allowed: quality=low|medium|high, path=1|4|8|16|stream, "
+                "compact, robust");
     }
     return options;
 }
@@ -60,26 +74,51 @@ BuildStats EmbreeBackend<G>::build_structure(int level) {
     return {0, count * sizeof(glm::vec4) + scene_->memory_bytes(), count, count};
 }
 
+namespace {
+
+/// The traceable rays of a batch as float rays, and where each came from: Embree never sees
+/// a NaN or infinite ray (its assertions abort on them).
+struct FloatBatch {
+    std::vector<FloatRay> rays;
+    std::vector<std::size_t> source;
+
+    explicit FloatBatch(std::span<const Ray> batch) {
+        rays.reserve(batch.size());
+        source.reserve(batch.size());
+        for (std::size_t k = 0; k < batch.size(); ++k) {
+            const FloatRay fray = to_float_ray(batch[k], kFlakeSceneBall);
+            if (!fray.traceable) continue;
+            rays.push_back(fray);
+            source.push_back(k);
+        }
+    }
+};
+
+}  // namespace
+
 template <EmbreeGeometry G>
 void EmbreeBackend<G>::intersect(std::span<const Ray> rays, std::span<Hit> hits) const {
-    for (std::size_t k = 0; k < rays.size(); ++k) {
-        hits[k] = Hit{};
-        const FloatRay fray = to_float_ray(rays[k], kFlakeSceneBall);
-        if (!fray.traceable) continue;  // Embree's assertions abort on NaN and inf
-        const EmbreeAnswer a = scene_->intersect(fray);
-        if (a.sphere == kNoSphere) continue;
-        const glm::vec4& s = spheres_[a.sphere];
-        hits[k] = to_double_hit(rays[k], fray, a.t, glm::vec3(s), s.w, a.sphere);
+    std::fill(hits.begin(), hits.end(), Hit{});
+    const FloatBatch batch(rays);
+    std::vector<EmbreeAnswer> answers(batch.rays.size());
+    scene_->intersect(batch.rays, answers);
+    for (std::size_t m = 0; m < answers.size(); ++m) {
+        if (answers[m].sphere == kNoSphere) continue;
+        const std::size_t k = batch.source[m];
+        const glm::vec4& s = spheres_[answers[m].sphere];
+        hits[k] = to_double_hit(rays[k], batch.rays[m], answers[m].t, glm::vec3(s), s.w,
+                                answers[m].sphere);
     }
 }
 
 template <EmbreeGeometry G>
 void EmbreeBackend<G>::occluded(std::span<const Ray> rays,
                                 std::span<std::uint8_t> blocked) const {
-    for (std::size_t k = 0; k < rays.size(); ++k) {
-        const FloatRay fray = to_float_ray(rays[k], kFlakeSceneBall);
-        blocked[k] = fray.traceable && scene_->occluded(fray);
-    }
+    std::fill(blocked.begin(), blocked.end(), 0);
+    const FloatBatch batch(rays);
+    std::vector<std::uint8_t> answers(batch.rays.size());
+    scene_->occluded(batch.rays, answers);
+    for (std::size_t m = 0; m < answers.size(); ++m) blocked[batch.source[m]] = answers[m];
 }
 
 template class EmbreeBackend<EmbreeGeometry::kUser>;

@@ -16,11 +16,16 @@ namespace sphereflake {
 /// Embree's build settings, from the options after the key ("quality=high,compact").
 struct EmbreeOptions {
     enum class Quality { kLow, kMedium, kHigh } quality = Quality::kMedium;
+    /// How batches reach Embree: a loop of rtcIntersect1, packets of 4/8/16, or one stream.
+    /// Packets of 8 render fastest here, but their occlusion answers disagree with the oracle
+    /// on rays with a finite segment (docs/comparing.md), so single rays are the default.
+    enum class Path { kSingle, kPacket4, kPacket8, kPacket16, kStream } path = Path::kSingle;
     bool compact = false;
     bool robust = false;
 };
 
-/// Parses "quality=low|medium|high", "compact", "robust", comma-separated; throws
+/// Parses "quality=low|medium|high", "path=1|4|8|16|stream", "compact", "robust",
+/// comma-separated; throws
 /// std::invalid_argument naming the bad part and what is allowed.
 EmbreeOptions parse_embree_options(const std::string& text);
 
