@@ -93,9 +93,10 @@ std::vector<ConformanceCase> conformance_cases() {
     for (const BackendInfo& info : backend_registry())
         if (!info.oracle.empty())
             for (int level = 1; level <= 5; ++level) cases.push_back({info.key, level});
-    // The stream path hands the callbacks several rays at once. (The packet paths are left
-    // out: their any-hit answers disagree on rays with a finite segment, see comparing.md.)
-    cases.push_back({"embree-user:path=stream", 4});
+    // Embree's other query paths hand the callbacks packets and streams: check them too.
+    for (const char* spec : {"embree-user:path=1", "embree-user:path=4", "embree-user:path=16",
+                             "embree-user:path=stream"})
+        cases.push_back({spec, 4});
     return cases;
 }
 

@@ -49,12 +49,23 @@ TEST(Embree, OptionsAreCheckedAndListed) {
     EXPECT_NE(check_backend_spec("embree-user:fast").find("'fast'"), std::string::npos);
     EXPECT_NE(check_backend_spec("skiparray:compact").find("takes no options"),
               std::string::npos);
-    // Each setting builds and traces the same picture (user geometry: ours is the test).
-    const View view{64, 64, 1};
-    const Image plain = test::render_with("embree-user", 4, view);
-    for (const char* spec :
-         {"embree-user:quality=low", "embree-user:quality=high,compact", "embree-user:robust"})
-        EXPECT_EQ(differing_pixels(plain, test::render_with(spec, 4, view)), 0u) << spec;
+    EXPECT_NE(check_backend_spec("embree-user:path=32").find("path=1|4|8|16|stream"),
+              std::string::npos);
+}
+
+// Every build setting and every query path keeps the user geometry's picture: the sphere
+// test is ours, whatever Embree's traversal. Built-in spheres keep theirs across paths.
+TEST(Embree, EverySettingAndQueryPathKeepsThePicture) {
+    const View view{96, 72, 4};
+    const Image ours = test::render_with("skiparray", 5, view);
+    for (const char* spec : {"embree-user:quality=low", "embree-user:quality=high,compact",
+                             "embree-user:robust", "embree-user:path=4", "embree-user:path=8",
+                             "embree-user:path=16", "embree-user:path=stream"})
+        EXPECT_EQ(differing_pixels(ours, test::render_with(spec, 5, view)), 0u) << spec;
+    const Image spheres = test::render_with("embree-spheres", 5, view);
+    for (const char* spec : {"embree-spheres:path=4", "embree-spheres:path=8",
+                             "embree-spheres:path=16", "embree-spheres:path=stream"})
+        EXPECT_EQ(differing_pixels(spheres, test::render_with(spec, 5, view)), 0u) << spec;
 }
 
 }  // namespace

@@ -118,7 +118,7 @@ struct EmbreeScene::Impl {
     UserGeometry user{};
     std::string error;
     std::atomic<std::int64_t> bytes{0};
-    EmbreeOptions::Path path = EmbreeOptions::Path::kSingle;
+    EmbreeOptions::Path path = EmbreeOptions::Path::kPacket8;
 
     void check() const {
         if (!error.empty()) throw EmbreeError("Embree: " + error);

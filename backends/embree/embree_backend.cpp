@@ -76,8 +76,10 @@ BuildStats EmbreeBackend<G>::build_structure(int level) {
 
 namespace {
 
-/// The traceable rays of a batch as float rays, and where each came from: Embree never sees
-/// a NaN or infinite ray (its assertions abort on them).
+/// The rays of a batch that can hit anything, as float rays, and where each came from.
+/// Embree never sees a NaN or infinite ray (its assertions abort on them), nor an empty
+/// segment: a far ray whose segment ends before the flake's ball has, once rebased, a
+/// negative tfar, and Embree's packet paths mark such lanes "occluded".
 struct FloatBatch {
     std::vector<FloatRay> rays;
     std::vector<std::size_t> source;
@@ -87,7 +89,7 @@ struct FloatBatch {
         source.reserve(batch.size());
         for (std::size_t k = 0; k < batch.size(); ++k) {
             const FloatRay fray = to_float_ray(batch[k], kFlakeSceneBall);
-            if (!fray.traceable) continue;
+            if (!fray.traceable || !(fray.tfar > std::max(fray.tnear, 0.0f))) continue;
             rays.push_back(fray);
             source.push_back(k);
         }
