@@ -51,13 +51,15 @@ EmbreeBackend<G>::EmbreeBackend(EmbreeOptions options) : options_(options) {}
 template <EmbreeGeometry G>
 EmbreeBackend<G>::~EmbreeBackend() = default;
 
-// Embree's own structure is not known before it is built; these are the peaks measured on
-// this scene (level 9: user geometry about 6.2 GB, built-in spheres about 2.3 GB) divided
-// by the sphere count, our 16-byte sphere buffer included, plus Embree's fixed overhead
-// (about 1 KiB for a one-sphere scene).
+// Embree's own structure is not known before it is built. Measured at level 9 (48.4 M
+// spheres): user geometry peaks at 6.03 GiB of process memory (134 B/sphere, our 16-byte
+// sphere buffer and the build's temporaries included) and keeps 98.8 B/sphere; built-in
+// spheres peak at 2.32 GiB (50 B/sphere) while Embree's memory monitor reports 60.4
+// B/sphere. The estimate is the larger of the two, rounded up, plus Embree's fixed
+// overhead (about 1 KiB for a one-sphere scene).
 template <EmbreeGeometry G>
 std::uint64_t EmbreeBackend<G>::estimate_bytes(int level) {
-    const std::uint64_t per_sphere = G == EmbreeGeometry::kUser ? 128 : 48;
+    const std::uint64_t per_sphere = G == EmbreeGeometry::kUser ? 136 : 64;
     return flake_sphere_count(level) * per_sphere + 64 * 1024;
 }
 
