@@ -1,6 +1,7 @@
 #include "backends/embree/embree_backend.h"
 
 #include <algorithm>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -13,34 +14,30 @@
 namespace sphereflake {
 
 EmbreeOptions parse_embree_options(const std::string& text) {
+    using Q = EmbreeOptions::Quality;
+    using P = EmbreeOptions::Path;
+    // Each option word and what it sets.
+    static const std::map<std::string, void (*)(EmbreeOptions&)> kOptions = {
+        {"quality=low", [](EmbreeOptions& o) { o.quality = Q::kLow; }},
+        {"quality=medium", [](EmbreeOptions& o) { o.quality = Q::kMedium; }},
+        {"quality=high", [](EmbreeOptions& o) { o.quality = Q::kHigh; }},
+        {"path=1", [](EmbreeOptions& o) { o.path = P::kSingle; }},
+        {"path=4", [](EmbreeOptions& o) { o.path = P::kPacket4; }},
+        {"path=8", [](EmbreeOptions& o) { o.path = P::kPacket8; }},
+        {"path=16", [](EmbreeOptions& o) { o.path = P::kPacket16; }},
+        {"path=stream", [](EmbreeOptions& o) { o.path = P::kStream; }},
+        {"compact", [](EmbreeOptions& o) { o.compact = true; }},
+        {"robust", [](EmbreeOptions& o) { o.robust = true; }},
+    };
     EmbreeOptions options;
     std::istringstream parts(text);
     for (std::string part; std::getline(parts, part, ',');) {
-        if (part == "quality=low")
-            options.quality = EmbreeOptions::Quality::kLow;
-        else if (part == "quality=medium")
-            options.quality = EmbreeOptions::Quality::kMedium;
-        else if (part == "quality=high")
-            options.quality = EmbreeOptions::Quality::kHigh;
-        else if (part == "path=1")
-            options.path = EmbreeOptions::Path::kSingle;
-        else if (part == "path=4")
-            options.path = EmbreeOptions::Path::kPacket4;
-        else if (part == "path=8")
-            options.path = EmbreeOptions::Path::kPacket8;
-        else if (part == "path=16")
-            options.path = EmbreeOptions::Path::kPacket16;
-        else if (part == "path=stream")
-            options.path = EmbreeOptions::Path::kStream;
-        else if (part == "compact")
-            options.compact = true;
-        else if (part == "robust")
-            options.robust = true;
-        else
+        const auto found = kOptions.find(part);
+        if (found == kOptions.end())
             throw std::invalid_argument(
                 "unknown Embree option '" + part +
-                "'; allowed: quality=low|medium|high, path=1|4|8|16|stream, "
-                "compact, robust");
+                "'; allowed: quality=low|medium|high, path=1|4|8|16|stream, compact, robust");
+        found->second(options);
     }
     return options;
 }
