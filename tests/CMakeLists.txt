@@ -6,6 +6,7 @@ set(SPHEREFLAKE_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference"
     CACHE PATH "Folder with the 2005 reference images and sphere list")
 
 add_executable(sphereflake_test
+    bench_smoke_test.cpp
     camera_test.cpp
     cli_runner.cpp
     cli_test.cpp
@@ -23,6 +24,7 @@ target_link_libraries(sphereflake_test PRIVATE
     GTest::gtest GTest::gtest_main)
 target_compile_definitions(sphereflake_test PRIVATE
     SPHEREFLAKE_REFERENCE_DIR="${SPHEREFLAKE_REFERENCE_DIR}"
-    SPHEREFLAKE_CLI="$<TARGET_FILE:sphereflake>")
-add_dependencies(sphereflake_test sphereflake)
+    SPHEREFLAKE_CLI="$<TARGET_FILE:sphereflake>"
+    SPHEREFLAKE_BENCH="$<TARGET_FILE:sphereflake_bench>")
+add_dependencies(sphereflake_test sphereflake sphereflake_bench)
 gtest_discover_tests(sphereflake_test DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,45 @@
+#pragma once
+// The ray sets every backend is timed on, built once per level outside the timed loops.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/backend.h"
+
+namespace sphereflake::bench {
+
+/// What a trace benchmark shoots.
+enum class RayKind { kPrimary, kShadow, kRandom };
+
+const char* to_string(RayKind kind);
+
+/// The default view's primary rays (size^2, 4 spp), pixel by pixel.
+std::vector<Ray> primary_rays(int size);
+
+/// The shadow rays of the lit primary hits of `reference` (start at p, ignore the sphere).
+std::vector<Ray> shadow_rays(const Backend& reference, const std::vector<Ray>& primary);
+
+/// `count` seeded incoherent rays from a ball of radius 3 through the flake's ball.
+std::vector<Ray> random_rays(std::size_t count, std::uint64_t seed);
+
+/// What a backend answered on a ray set, summed: compared before anything is timed.
+struct HitChecksum {
+    std::uint64_t hits = 0;
+    double sum_t = 0;
+    std::uint64_t sum_ids = 0;
+    std::vector<std::uint32_t> spheres;  ///< per ray, for agreement counts
+
+    /// Share of rays on which both name the same sphere (or both miss).
+    double agreement(const HitChecksum& other) const;
+    bool operator==(const HitChecksum& o) const {
+        return hits == o.hits && sum_t == o.sum_t && sum_ids == o.sum_ids;
+    }
+};
+
+/// Traces `rays` with `backend` on `threads` threads (closest hits, or any hit for shadow
+/// rays), in batches of 1,024 as the renderer does. Returns the checksum when asked.
+HitChecksum trace(const Backend& backend, const std::vector<Ray>& rays, bool any_hit,
+                  int threads, bool checksum);
+
+}  // namespace sphereflake::bench

@@ -1,0 +1,198 @@
+// sphereflake_bench: every backend built and traced on the same rays, per level.
+//
+//   BM_Build/<backend>/level:N                         generation + structure, one backend
+//   BM_Trace/<backend>/level:N/rays:<kind>/threads:T   one pass over a ray set
+//
+// Ray sets are built once per level outside the timed loops; scenes built by BM_Build are
+// kept for that level's traces. Before a backend is timed on a ray set, its answers are
+// checked against skiparray's; a mismatch fails the run (exit 1) instead of timing wrong work.
+
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <benchmark/benchmark.h>
+#include <tbb/info.h>
+
+#include "backends/registry.h"
+#include "bench/bench_rays.h"
+#include "core/flake.h"
+
+namespace sphereflake::bench {
+namespace {
+
+constexpr const char* kReference = "skiparray";
+constexpr int kFirstLevel = 3, kLastLevel = 9;
+constexpr std::uint64_t kRandomSeed = 9;
+// --image=N: side of the primary view (default 1024, 4 spp); random rays are N^2.
+int g_image = 1024;
+// Backends that are not exact against skiparray must still name the same sphere on this
+// share of rays: skiparray-2005 (double) and embree-spheres (Embree's intersector).
+constexpr double kMinAgreement = 0.99;
+
+bool g_failed = false;
+
+/// What one level needs, built on first use and dropped when the next level starts.
+struct LevelState {
+    int level = 0;
+    std::map<std::string, std::unique_ptr<Backend>> scenes;
+    std::map<RayKind, std::vector<Ray>> rays;
+    std::map<RayKind, HitChecksum> reference;
+    std::map<std::pair<std::string, RayKind>, bool> checked;
+};
+LevelState g_state;
+
+LevelState& state_for(int level) {
+    if (g_state.level != level) {
+        g_state = LevelState{};
+        g_state.level = level;
+    }
+    return g_state;
+}
+
+const Backend& scene(const std::string& key, int level) {
+    auto& scenes = state_for(level).scenes;
+    auto& slot = scenes[key];
+    if (!slot) {
+        slot = create_backend(key);
+        slot->build(level);
+    }
+    return *slot;
+}
+
+const std::vector<Ray>& rays(RayKind kind, int level) {
+    LevelState& s = state_for(level);
+    auto found = s.rays.find(kind);
+    if (found != s.rays.end()) return found->second;
+    std::vector<Ray> set;
+    switch (kind) {
+        case RayKind::kPrimary:
+            set = primary_rays(g_image);
+            break;
+        case RayKind::kShadow:
+            set = shadow_rays(scene(kReference, level), rays(RayKind::kPrimary, level));
+            break;
+        case RayKind::kRandom:
+            set = random_rays(std::size_t(g_image) * g_image, kRandomSeed);
+            break;
+    }
+    return s.rays.emplace(kind, std::move(set)).first->second;
+}
+
+/// Checks a backend's answers on a ray set against skiparray's, once per level; returns
+/// an error message, or "" when they agree.
+std::string check_answers(const std::string& key, RayKind kind, int level) {
+    LevelState& s = state_for(level);
+    bool& done = s.checked[{key, kind}];
+    if (done) return "";
+    done = true;
+    const bool any_hit = kind == RayKind::kShadow;
+    const std::vector<Ray>& set = rays(kind, level);
+    if (!s.reference.count(kind))
+        s.reference[kind] = trace(scene(kReference, level), set, any_hit, 2, true);
+    const HitChecksum& want = s.reference[kind];
+    const HitChecksum got = trace(scene(key, level), set, any_hit, 2, true);
+    const bool exact_family = find_backend(key)->oracle == find_backend(kReference)->oracle;
+    if (exact_family ? got == want : got.agreement(want) >= kMinAgreement) return "";
+    char message[256];
+    std::snprintf(message, sizeof message,
+                  "%s disagrees with %s on %s rays at level %d: %llu hits vs %llu, sum t %.17g "
+                  "vs %.17g, %.4f%% same sphere",
+                  key.c_str(), kReference, to_string(kind), level,
+                  static_cast<unsigned long long>(got.hits),
+                  static_cast<unsigned long long>(want.hits), got.sum_t, want.sum_t,
+                  100 * got.agreement(want));
+    return message;
+}
+
+void build_benchmark(benchmark::State& state, std::string key, int level) {
+    LevelState& s = state_for(level);
+    for (auto _ : state) {
+        std::unique_ptr<Backend> backend = create_backend(key);
+        backend->build(level);
+        benchmark::DoNotOptimize(backend.get());
+        state.PauseTiming();
+        s.scenes[key] = std::move(backend);  // kept for the traces; the old one freed untimed
+        state.ResumeTiming();
+    }
+    const BuildStats& stats = s.scenes[key]->stats();
+    state.counters["bytes_per_sphere"] =
+        double(stats.memory_bytes) / double(stats.sphere_count);
+    state.counters["spheres"] = double(stats.sphere_count);
+}
+
+void trace_benchmark(benchmark::State& state, std::string key, int level, RayKind kind,
+                     int threads) {
+    if (const std::string error = check_answers(key, kind, level); !error.empty()) {
+        std::fprintf(stderr, "sphereflake_bench: %s\n", error.c_str());
+        g_failed = true;
+        state.SkipWithError(error.c_str());
+        return;
+    }
+    const Backend& backend = scene(key, level);
+    const std::vector<Ray>& set = rays(kind, level);
+    for (auto _ : state) trace(backend, set, kind == RayKind::kShadow, threads, false);
+    const BuildStats& stats = backend.stats();
+    state.counters["rays_per_second"] =
+        benchmark::Counter(double(set.size()), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["bytes_per_sphere"] =
+        double(stats.memory_bytes) / double(stats.sphere_count);
+}
+
+void register_benchmarks() {
+    const int all = tbb::info::default_concurrency();
+    std::vector<int> thread_counts = {1};
+    if (all > 1) thread_counts.push_back(all);
+    for (int level = kFirstLevel; level <= kLastLevel; ++level) {
+        for (const BackendInfo& info : backend_registry()) {
+            if (info.key.rfind("bruteforce", 0) == 0 || level > info.max_level) continue;
+            const std::string tag = info.key + "/level:" + std::to_string(level);
+            benchmark::RegisterBenchmark(("BM_Build/" + tag).c_str(), build_benchmark, info.key,
+                                         level)
+                ->Unit(benchmark::kMillisecond)
+                ->UseRealTime()
+                ->Iterations(level >= 8 ? 1 : 3);  // a level-9 Embree build takes 30 s
+        }
+        for (const BackendInfo& info : backend_registry()) {
+            if (info.key.rfind("bruteforce", 0) == 0 || level > info.max_level) continue;
+            for (RayKind kind : {RayKind::kPrimary, RayKind::kShadow, RayKind::kRandom})
+                for (int threads : thread_counts)
+                    benchmark::RegisterBenchmark(
+                        ("BM_Trace/" + info.key + "/level:" + std::to_string(level) +
+                         "/rays:" + to_string(kind) + "/threads:" + std::to_string(threads))
+                            .c_str(),
+                        trace_benchmark, info.key, level, kind, threads)
+                        ->Unit(benchmark::kMillisecond)
+                        ->UseRealTime();
+        }
+    }
+}
+
+}  // namespace
+}  // namespace sphereflake::bench
+
+int main(int argc, char** argv) {
+    // Our one flag, taken out before Google Benchmark reads the rest.
+    int kept = 1;
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg.rfind("--image=", 0) == 0) {
+            sphereflake::bench::g_image = std::atoi(arg.c_str() + 8);
+            if (sphereflake::bench::g_image < 8 || sphereflake::bench::g_image > 8192) {
+                std::fprintf(stderr, "sphereflake_bench: --image must be 8 to 8192\n");
+                return 2;
+            }
+        } else {
+            argv[kept++] = argv[i];
+        }
+    }
+    argc = kept;
+    sphereflake::bench::register_benchmarks();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return sphereflake::bench::g_failed ? 1 : 0;
+}
