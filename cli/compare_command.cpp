@@ -7,7 +7,6 @@
 #include <sstream>
 
 #include <tbb/global_control.h>
-#include <tbb/info.h>
 #include <nlohmann/json.hpp>
 
 #include "backends/registry.h"
@@ -121,8 +120,7 @@ int run_compare(CompareOptions& o) {
     for (const std::string& spec : specs)
         check_memory(*find_backend(spec), o.render.level, o.render.view);
 
-    const int threads =
-        o.render.threads > 0 ? o.render.threads : tbb::info::default_concurrency();
+    const int threads = thread_count(o.render.threads);
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                               static_cast<std::size_t>(threads));
     std::vector<Row> rows;

@@ -6,11 +6,9 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <mutex>
 
 #include <tbb/global_control.h>
-#include <tbb/info.h>
 #include <nlohmann/json.hpp>
 
 #include "backends/registry.h"
@@ -20,7 +18,6 @@
 #include "cli/render_job.h"
 #include "core/atomic_file.h"
 #include "core/image_io.h"
-#include "core/memory.h"
 #include "core/renderer.h"
 
 namespace sphereflake::cli {
@@ -114,7 +111,7 @@ int run_render(RenderOptions& o) {
     if (!o.stats_path.empty()) check_stats_path(o.stats_path);
     check_memory(*find_backend(o.backend), o.level, o.view);
 
-    const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
+    const int threads = thread_count(o.threads);
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                               static_cast<std::size_t>(threads));
 

@@ -1,5 +1,7 @@
 #include "cli/render_job.h"
 
+#include <tbb/info.h>
+
 #include "cli/exit_codes.h"
 #include "cli/format.h"
 #include "core/memory.h"
@@ -14,6 +16,10 @@ std::uint64_t bytes_needed(const BackendInfo& backend, int level, const View& vi
 }
 
 }  // namespace
+
+int thread_count(int requested) {
+    return requested > 0 ? requested : tbb::info::default_concurrency();
+}
 
 bool fits_in_memory(const BackendInfo& backend, int level, const View& view) {
     const auto available = available_memory_bytes();

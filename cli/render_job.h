@@ -1,5 +1,5 @@
 #pragma once
-// What the rendering commands share: the memory guard.
+// What the rendering commands share: the thread count and the memory guard.
 
 #include "core/backend.h"
 #include "core/camera.h"
@@ -9,6 +9,9 @@ namespace sphereflake::cli {
 /// Refuses, before anything is allocated, a level whose structure (plus the picture) would
 /// not fit in the memory available: a RuntimeFailure that names both numbers.
 void check_memory(const BackendInfo& backend, int level, const View& view);
+
+/// The worker threads a command uses: `requested`, or all cores for 0.
+int thread_count(int requested);
 
 /// True when check_memory() would pass.
 bool fits_in_memory(const BackendInfo& backend, int level, const View& view);
