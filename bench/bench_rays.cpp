@@ -1,13 +1,13 @@
 #include "bench/bench_rays.h"
 
 #include <cmath>
-#include <random>
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include "core/camera.h"
 #include "core/exact_math.h"
+#include "core/seeded_random.h"
 #include "core/shading.h"
 
 namespace sphereflake::bench {
@@ -54,19 +54,11 @@ std::vector<Ray> shadow_rays(const Backend& reference, const std::vector<Ray>& p
 }
 
 std::vector<Ray> random_rays(std::size_t count, std::uint64_t seed) {
-    std::mt19937_64 engine(seed);
-    const auto uniform = [&] { return static_cast<double>(engine() >> 11) * 0x1p-53; };
-    const auto unit = [&] {
-        for (;;) {
-            const glm::dvec3 v(2 * uniform() - 1, 2 * uniform() - 1, 2 * uniform() - 1);
-            const double l = dot(v, v);
-            if (l > 1e-6 && l <= 1) return v * (1 / std::sqrt(l));
-        }
-    };
+    SeededRandom random(seed);
     std::vector<Ray> rays(count);
     for (Ray& r : rays) {
-        r.origin = unit() * 3.0;
-        r.direction = normalize(unit() * (2.0 * std::cbrt(uniform())) - r.origin);
+        r.origin = random.unit_vector() * 3.0;
+        r.direction = normalize(random.in_ball(2.0) - r.origin);
     }
     return rays;
 }

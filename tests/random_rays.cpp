@@ -6,31 +6,10 @@
 
 #include "core/exact_math.h"
 #include "core/flake.h"
+#include "core/seeded_random.h"
 
 namespace sphereflake::test {
 namespace {
-
-class Random {
-  public:
-    explicit Random(std::uint64_t seed) : engine_(seed) {}
-    /// Uniform in [0, 1) from the top 53 bits.
-    double uniform() { return static_cast<double>(engine_() >> 11) * 0x1p-53; }
-    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
-    glm::dvec3 unit_vector() {
-        for (;;) {
-            const glm::dvec3 v(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
-            const double len_sq = dot(v, v);
-            if (len_sq > 1e-6 && len_sq <= 1) return v / std::sqrt(len_sq);
-        }
-    }
-    glm::dvec3 in_ball(double radius) {
-        return unit_vector() * (radius * std::cbrt(uniform()));
-    }
-    std::uint64_t below(std::uint64_t n) { return engine_() % n; }
-
-  private:
-    std::mt19937_64 engine_;
-};
 
 constexpr double kFlakeBall = 2.0;
 
@@ -52,7 +31,7 @@ const char* to_string(RayOrigins origins) {
 
 std::vector<Ray> random_rays(RayOrigins origins, std::size_t count, std::uint64_t seed,
                              int level) {
-    Random random(seed);
+    SeededRandom random(seed);
     std::vector<FlakeNode> spheres;
     if (origins == RayOrigins::kSurface) {
         spheres.resize(flake_sphere_count(level));
