@@ -1,6 +1,7 @@
 #include "bench/bench_rays.h"
 
 #include <cmath>
+#include <mutex>
 
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -61,6 +62,20 @@ std::vector<Ray> random_rays(std::size_t count, std::uint64_t seed) {
         r.direction = normalize(random.in_ball(2.0) - r.origin);
     }
     return rays;
+}
+
+std::optional<TraversalCounts> count_work(const Backend& backend, const std::vector<Ray>& rays,
+                                          bool any_hit) {
+    if (!backend.count_traversal({}, any_hit)) return std::nullopt;
+    std::mutex mutex;
+    TraversalCounts total;
+    tbb::parallel_for(std::size_t(0), rays.size(), kBatch, [&](std::size_t b) {
+        const auto c = backend.count_traversal(
+            std::span(rays).subspan(b, std::min(kBatch, rays.size() - b)), any_hit);
+        std::lock_guard lock(mutex);
+        total.rays += c->rays, total.nodes += c->nodes, total.sphere_tests += c->sphere_tests;
+    });
+    return total;
 }
 
 double HitChecksum::agreement(const HitChecksum& other) const {

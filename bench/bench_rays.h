@@ -2,6 +2,7 @@
 // The ray sets every backend is timed on, built once per level outside the timed loops.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,11 @@ struct HitChecksum {
         return hits == o.hits && sum_t == o.sum_t && sum_ids == o.sum_ids;
     }
 };
+
+/// The backend's traversal counts over `rays`, in parallel batches; nullopt where it
+/// cannot count.
+std::optional<TraversalCounts> count_work(const Backend& backend, const std::vector<Ray>& rays,
+                                          bool any_hit);
 
 /// Traces `rays` with `backend` on `threads` threads (closest hits, or any hit for shadow
 /// rays), in batches of 1,024 as the renderer does. Returns the checksum when asked.

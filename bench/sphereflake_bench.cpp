@@ -6,6 +6,10 @@
 // Ray sets are built once per level outside the timed loops; scenes built by BM_Build are
 // kept for that level's traces. Before a backend is timed on a ray set, its answers are
 // checked against skiparray's; a mismatch fails the run (exit 1) instead of timing wrong work.
+// Backends that can count their work (the skip arrays) report nodes_per_ray and
+// sphere_tests_per_ray from a separate counting instantiation of their walk, run untimed.
+// skiparray counts a node once per ray of its packet, and a sphere test only where a ray
+// passes within the radius (the lane projection rejects the rest without one).
 
 #include <cstdio>
 #include <cstdlib>
@@ -41,6 +45,7 @@ struct LevelState {
     std::map<RayKind, std::vector<Ray>> rays;
     std::map<RayKind, HitChecksum> reference;
     std::map<std::pair<std::string, RayKind>, bool> checked;
+    std::map<std::pair<std::string, RayKind>, std::optional<TraversalCounts>> counts;
 };
 LevelState g_state;
 
@@ -134,6 +139,14 @@ void trace_benchmark(benchmark::State& state, std::string key, int level, RayKin
     const Backend& backend = scene(key, level);
     const std::vector<Ray>& set = rays(kind, level);
     for (auto _ : state) trace(backend, set, kind == RayKind::kShadow, threads, false);
+    // Work per ray, from the counting instantiation of the walk, once per level and kind.
+    auto& counts = state_for(level).counts;
+    const auto slot = std::make_pair(key, kind);
+    if (!counts.count(slot)) counts[slot] = count_work(backend, set, kind == RayKind::kShadow);
+    if (const auto& c = counts[slot]) {
+        state.counters["nodes_per_ray"] = double(c->nodes) / double(c->rays);
+        state.counters["sphere_tests_per_ray"] = double(c->sphere_tests) / double(c->rays);
+    }
     const BuildStats& stats = backend.stats();
     state.counters["rays_per_second"] =
         benchmark::Counter(double(set.size()), benchmark::Counter::kIsIterationInvariantRate);

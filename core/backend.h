@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -30,6 +31,14 @@ struct BuildStats {
     std::uint64_t sphere_count = 0;
 };
 
+/// Work a traversal did. Counted by a separate instantiation of a backend's walk, so the
+/// timed walk counts nothing.
+struct TraversalCounts {
+    std::uint64_t rays = 0;
+    std::uint64_t nodes = 0;         ///< node visits, each ray of a packet counted
+    std::uint64_t sphere_tests = 0;  ///< ray-sphere tests of leaf and inner spheres
+};
+
 class Backend {
   public:
     virtual ~Backend() = default;
@@ -44,6 +53,13 @@ class Backend {
     virtual void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const = 0;
 
     virtual ShadowRule shadow_rule() const { return ShadowRule::kIgnoreOwnSphere; }
+
+    /// The work closest-hit (or any-hit) queries on `rays` take; nullopt where the backend
+    /// cannot count it (Embree does not say).
+    virtual std::optional<TraversalCounts> count_traversal(std::span<const Ray> /*rays*/,
+                                                           bool /*any_hit*/) const {
+        return std::nullopt;
+    }
 
   protected:
     /// Builds the structure and returns its memory and node count.

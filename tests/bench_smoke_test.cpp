@@ -39,6 +39,11 @@ TEST(BenchSmoke, EveryBackendAppearsWithItsCounters) {
                     << name;
                 EXPECT_GT(b["rays_per_second"].get<double>(), 0) << name;
                 EXPECT_TRUE(b.contains("bytes_per_sphere")) << name;
+                // The skip arrays count their work; Embree does not say.
+                if (info.key.rfind("skiparray", 0) == 0) {
+                    EXPECT_GT(b["nodes_per_ray"].get<double>(), 0) << name;
+                    EXPECT_TRUE(b.contains("sphere_tests_per_ray")) << name;
+                }
             }
         }
         EXPECT_EQ(builds, 1) << info.key;

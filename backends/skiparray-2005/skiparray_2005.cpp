@@ -27,8 +27,9 @@ BuildStats SkipArray2005::build_structure(int level) {
 // distance; for its own rays (primary rays from outside every bound, shadow rays with no
 // closest hit) the two rules agree to the bit, and for rays that start inside a bound with a
 // hit already found this one is correct where the 2005 one is not.
-template <bool AnyHit>
-std::uint32_t SkipArray2005::walk(const Ray& ray, double& closest_out) const {
+template <bool AnyHit, bool Count>
+std::uint32_t SkipArray2005::walk(const Ray& ray, double& closest_out,
+                                  TraversalCounts* counts) const {
     // Everything the loop reads lives in locals, so that it stays in registers.
     const glm::dvec3 origin = ray.origin, direction = ray.direction;
     const double tnear = ray.tnear;
@@ -39,12 +40,14 @@ std::uint32_t SkipArray2005::walk(const Ray& ray, double& closest_out) const {
     std::uint64_t i = 0;
     while (i < count) {
         const SkipNode2005& node = nodes[i];
+        if constexpr (Count) ++counts->nodes;
         const Roots2005 bound =
             sphere_roots_2005(origin, direction, node.bound_center, node.bound_radius);
         if (!bound.valid || bound.t2 < tnear || !(bound.t1 < closest)) {
             i += node.skip;
             continue;
         }
+        if constexpr (Count) ++counts->sphere_tests;
         const double t = sphere_hit_2005(
             sphere_roots_2005(origin, direction, node.center, node.radius), tnear);
         if (t < closest && i != ignore) {
@@ -76,6 +79,21 @@ void SkipArray2005::occluded(std::span<const Ray> rays, std::span<std::uint8_t> 
         double closest = rays[k].tfar;
         blocked[k] = ray_is_traceable(rays[k]) && walk<true>(rays[k], closest) != kNoSphere;
     }
+}
+
+std::optional<TraversalCounts> SkipArray2005::count_traversal(std::span<const Ray> rays,
+                                                              bool any_hit) const {
+    TraversalCounts counts;
+    counts.rays = rays.size();
+    for (const Ray& ray : rays) {
+        if (!ray_is_traceable(ray)) continue;
+        double closest = ray.tfar;
+        if (any_hit)
+            walk<true, true>(ray, closest, &counts);
+        else
+            walk<false, true>(ray, closest, &counts);
+    }
+    return counts;
 }
 
 }  // namespace sphereflake

@@ -30,11 +30,14 @@ class SkipArray2005 final : public Backend {
     void intersect(std::span<const Ray> rays, std::span<Hit> hits) const override;
     void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const override;
     ShadowRule shadow_rule() const override { return ShadowRule::kOffset2005; }
+    std::optional<TraversalCounts> count_traversal(std::span<const Ray> rays,
+                                                   bool any_hit) const override;
 
   private:
     BuildStats build_structure(int level) override;
-    template <bool AnyHit>
-    std::uint32_t walk(const Ray& ray, double& closest) const;
+    template <bool AnyHit, bool Count = false>
+    std::uint32_t walk(const Ray& ray, double& closest,
+                       TraversalCounts* counts = nullptr) const;
 
     std::unique_ptr<SkipNode2005[]> nodes_;
     std::uint64_t count_ = 0;

@@ -33,9 +33,9 @@ BuildStats SkipArray::build_structure(int level) {
     return {0, estimate_bytes(level), count_, count_};
 }
 
-template <bool AnyHit>
+template <bool AnyHit, bool Count>
 void SkipArray::walk_packet(const FloatRay* rays, int n, float* closest_out,
-                            std::uint32_t* found) const {
+                            std::uint32_t* found, TraversalCounts* counts) const {
     // Lanes without a ray get an empty segment, so they never meet a bound.
     Floats ox{}, oy{}, oz{}, dx{}, dy{}, dz{}, tnear = splat(INFINITY),
                                                closest = splat(-INFINITY);
@@ -55,6 +55,7 @@ void SkipArray::walk_packet(const FloatRay* rays, int n, float* closest_out,
     while (i < count) {
         const SkipNode& node = nodes[i];
         const SkipDepth& depth = depths_[node.depth];
+        if constexpr (Count) counts->nodes += static_cast<unsigned>(__builtin_popcount(live));
         // project_center() for every lane, operation for operation.
         const Floats fx = ox - node.center.x, fy = oy - node.center.y, fz = oz - node.center.z;
         const Floats b = -(fx * dx + fy * dy + fz * dz);
@@ -80,6 +81,7 @@ void SkipArray::walk_packet(const FloatRay* rays, int n, float* closest_out,
             candidates &= candidates - 1;
             const FloatRay& r = rays[l];
             if (i == r.ignore_sphere) continue;
+            if constexpr (Count) ++counts->sphere_tests;
             const float t = sphere_hit(project_center(r.origin, r.direction, node.center),
                                        depth.radius, r.tnear, closest[l]);
             if (!(t < closest[l])) continue;
@@ -97,15 +99,16 @@ void SkipArray::walk_packet(const FloatRay* rays, int n, float* closest_out,
     }
 }
 
-template <bool AnyHit, typename Result>
-void SkipArray::trace_packets(std::span<const Ray> rays, Result&& result) const {
+template <bool AnyHit, bool Count, typename Result>
+void SkipArray::trace_packets(std::span<const Ray> rays, Result&& result,
+                              TraversalCounts* counts) const {
     for (std::size_t k0 = 0; k0 < rays.size(); k0 += kLanes) {
         const int n = static_cast<int>(std::min<std::size_t>(kLanes, rays.size() - k0));
         FloatRay frays[kLanes];
         float closest[kLanes];
         std::uint32_t found[kLanes];
         for (int l = 0; l < n; ++l) frays[l] = to_float_ray(rays[k0 + l], kFlakeSceneBall);
-        walk_packet<AnyHit>(frays, n, closest, found);
+        walk_packet<AnyHit, Count>(frays, n, closest, found, counts);
         for (int l = 0; l < n; ++l) result(k0 + l, frays[l], closest[l], found[l]);
     }
 }
@@ -123,6 +126,18 @@ void SkipArray::occluded(std::span<const Ray> rays, std::span<std::uint8_t> bloc
     trace_packets<true>(rays, [&](std::size_t k, const FloatRay&, float, std::uint32_t s) {
         blocked[k] = s != kNoSphere;
     });
+}
+
+std::optional<TraversalCounts> SkipArray::count_traversal(std::span<const Ray> rays,
+                                                          bool any_hit) const {
+    TraversalCounts counts;
+    counts.rays = rays.size();
+    const auto ignore = [](std::size_t, const FloatRay&, float, std::uint32_t) {};
+    if (any_hit)
+        trace_packets<true, true>(rays, ignore, &counts);
+    else
+        trace_packets<false, true>(rays, ignore, &counts);
+    return counts;
 }
 
 }  // namespace sphereflake

@@ -37,17 +37,21 @@ class SkipArray final : public Backend {
 
     void intersect(std::span<const Ray> rays, std::span<Hit> hits) const override;
     void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const override;
+    std::optional<TraversalCounts> count_traversal(std::span<const Ray> rays,
+                                                   bool any_hit) const override;
 
   private:
     BuildStats build_structure(int level) override;
     /// Walks the array once for up to kLanes rays at a time (coherent rays share most of
     /// their walk): a subtree is skipped when every ray misses its bound. Each ray's spheres
     /// are tested with the shared scalar test, so results equal a one-ray walk's.
-    template <bool AnyHit>
-    void walk_packet(const FloatRay* rays, int n, float* closest, std::uint32_t* found) const;
+    template <bool AnyHit, bool Count = false>
+    void walk_packet(const FloatRay* rays, int n, float* closest, std::uint32_t* found,
+                     TraversalCounts* counts = nullptr) const;
     /// Converts `rays` packet by packet, walks them, and calls result(k, float ray, t, id).
-    template <bool AnyHit, typename Result>
-    void trace_packets(std::span<const Ray> rays, Result&& result) const;
+    template <bool AnyHit, bool Count = false, typename Result>
+    void trace_packets(std::span<const Ray> rays, Result&& result,
+                       TraversalCounts* counts = nullptr) const;
 
     std::unique_ptr<SkipNode[]> nodes_;
     std::uint64_t count_ = 0;
