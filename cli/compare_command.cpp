@@ -140,16 +140,12 @@ int run_compare(CompareOptions& o) {
         const fs::path dir(o.out_dir);
         try {
             write_image(image, (dir / (file_stem(spec) + ".png")).string());
-            if (rows.empty()) {
-                reference = image;
-                row.difference = compare_images(image, image, o.tolerance);
-            } else {
-                row.difference = compare_images(reference, image, o.tolerance);
-                if (row.difference.differing > 0)
-                    write_difference_pictures(reference, image,
-                                              (dir / (file_stem(spec) + "-diff.png")).string(),
-                                              (dir / (file_stem(spec) + "-diff.exr")).string());
-            }
+            if (rows.empty()) reference = image;  // the first backend is the reference
+            row.difference = compare_images(reference, image, o.tolerance);
+            if (row.difference.differing > 0)
+                write_difference_pictures(reference, image,
+                                          (dir / (file_stem(spec) + "-diff.png")).string(),
+                                          (dir / (file_stem(spec) + "-diff.exr")).string());
         } catch (const std::exception& e) {
             throw RuntimeFailure(e.what());
         }
