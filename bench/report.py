@@ -2,8 +2,11 @@
 """Runs sphereflake_bench (or reads a saved JSON of it) and writes docs/performance.md with
 its tables and plots.
 
-  python3 bench/report.py               # run the default suite (about 10 minutes), then write
-  python3 bench/report.py --json F.json # write from a saved --benchmark_out JSON
+  /usr/bin/python3 bench/report.py               # run the suite (about 10 minutes), then write
+  /usr/bin/python3 bench/report.py --json F.json # write from a saved --benchmark_out JSON
+
+It needs matplotlib (Debian: python3-matplotlib, which .ci/bootstrap installs for
+/usr/bin/python3) and checks for it before it starts.
 """
 import argparse
 import json
@@ -65,9 +68,30 @@ def table(header, rows):
     return "\n".join(lines)
 
 
+def require_matplotlib():
+    """Fails before anything runs when the plots could not be drawn."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot  # noqa: F401
+    except ImportError as e:
+        sys.exit(f"report.py: {sys.executable} cannot import matplotlib ({e}); install it "
+                 "(apt-get install python3-matplotlib, which .ci/bootstrap does, then run "
+                 "/usr/bin/python3 bench/report.py; or pip install matplotlib)")
+
+
+def replace_file(path, write):
+    """Writes through `write(temporary path)`, then renames: a failed run leaves the old file."""
+    temporary = f"{path}.tmp{os.getpid()}{os.path.splitext(path)[1]}"
+    try:
+        write(temporary)
+        os.replace(temporary, path)
+    finally:
+        if os.path.exists(temporary):
+            os.remove(temporary)
+
+
 def plots(builds, traces, backends, levels, threads):
-    import matplotlib
-    matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 3, figsize=(13, 4), sharey=True)
@@ -82,7 +106,8 @@ def plots(builds, traces, backends, levels, threads):
     axes[0].set_ylabel("Mrays/s")
     axes[0].legend()
     fig.tight_layout()
-    fig.savefig(os.path.join(DOCS, "performance_throughput.png"), dpi=90)
+    replace_file(os.path.join(DOCS, "performance_throughput.png"),
+                 lambda path: fig.savefig(path, dpi=90))
 
     fig, ax = plt.subplots(figsize=(6, 4))
     for b in backends:
@@ -95,7 +120,8 @@ def plots(builds, traces, backends, levels, threads):
     ax.grid(True, which="both", alpha=0.3)
     ax.legend()
     fig.tight_layout()
-    fig.savefig(os.path.join(DOCS, "performance_build.png"), dpi=90)
+    replace_file(os.path.join(DOCS, "performance_build.png"),
+                 lambda path: fig.savefig(path, dpi=90))
 
 
 def write(report, source):
@@ -140,9 +166,13 @@ def write(report, source):
             rows.append([l, b, f"{s:.4f}", f"{s / r:.2f}" if r else "", f"{bps:.1f}"])
     out += [table(["level", "backend", "build s", f"/ {REFERENCE}", "bytes per sphere"], rows),
             ""]
-    with open(os.path.join(DOCS, "performance.md"), "w") as f:
-        f.write("\n".join(out))
     plots(builds, traces, backends, levels, threads)
+
+    def write_markdown(path):
+        with open(path, "w") as f:
+            f.write("\n".join(out))
+
+    replace_file(os.path.join(DOCS, "performance.md"), write_markdown)
     print(f"wrote docs/performance.md and its plots ({len(builds)} builds, {len(traces)} traces)")
 
 
@@ -153,10 +183,12 @@ def main():
     parser.add_argument("--out", default=os.path.join(HERE, "results.json"),
                         help="where a new run saves its JSON")
     args = parser.parse_args()
+    require_matplotlib()
     source = args.json
     if not source:
         if not os.path.exists(BENCH):
-            sys.exit(f"report.py: {BENCH} is missing; build first (bash .ci/bootstrap run)")
+            sys.exit(f"report.py: {BENCH} is missing; build it first "
+                 "(cmake --build build --target sphereflake_bench, or bash .ci/bootstrap test)")
         status = subprocess.run([BENCH, f"--benchmark_out={args.out}",
                                  "--benchmark_out_format=json"]).returncode
         if status != 0:

@@ -52,7 +52,9 @@ void add_view_options(CLI::App& command, RenderOptions& o) {
             },
             ""))
         ->capture_default_str();
-    command.add_option("--threads", o.threads, "Worker threads; 0 means all cores")
+    command
+        .add_option("--threads", o.threads,
+                    "Worker threads; 0 means all cores (more than the cores run as all cores)")
         ->check(whole_number_in(0, 4096, " (0 = all cores)"))
         ->capture_default_str();
 }

@@ -84,8 +84,9 @@ nlohmann::ordered_json stats_json(const RenderOptions& o, int threads, const Bui
 
 void print_summary(const RenderOptions& o, int threads, const BuildStats& build,
                    const RenderStats& render) {
-    std::printf("sphereflake render: level %d, %dx%d, %d spp, backend %s, %d threads\n",
-                o.level, o.view.width, o.view.height, o.view.spp, o.backend.c_str(), threads);
+    std::printf("sphereflake render: level %d, %dx%d, %d spp, backend %s, %d thread%s\n",
+                o.level, o.view.width, o.view.height, o.view.spp, o.backend.c_str(), threads,
+                threads == 1 ? "" : "s");
     std::printf("  spheres     %s\n", format_count(build.sphere_count).c_str());
     std::printf("  memory      %s (%.1f bytes/sphere)\n",
                 format_bytes(build.memory_bytes).c_str(),

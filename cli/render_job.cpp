@@ -18,7 +18,10 @@ std::uint64_t bytes_needed(const BackendInfo& backend, int level, const View& vi
 }  // namespace
 
 int thread_count(int requested) {
-    return requested > 0 ? requested : tbb::info::default_concurrency();
+    // TBB never runs more threads than the process may use (tbb::global_control only caps
+    // it), so a larger request runs on all cores and is reported as what ran.
+    const int available = tbb::info::default_concurrency();
+    return requested > 0 && requested < available ? requested : available;
 }
 
 bool fits_in_memory(const BackendInfo& backend, int level, const View& view) {

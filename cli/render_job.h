@@ -10,7 +10,8 @@ namespace sphereflake::cli {
 /// not fit in the memory available: a RuntimeFailure that names both numbers.
 void check_memory(const BackendInfo& backend, int level, const View& view);
 
-/// The worker threads a command uses: `requested`, or all cores for 0.
+/// The worker threads a command really runs: `requested`, capped at the cores the process
+/// may use; all of them for 0.
 int thread_count(int requested);
 
 /// True when check_memory() would pass.

@@ -1,9 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# The 2005 reference scene lives beside the repository, in ../shared/reference.
-set(SPHEREFLAKE_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference"
-    CACHE PATH "Folder with the 2005 reference images and sphere list")
+# The 2005 program's pictures and level-3 sphere list travel with the tests (tests/data/README.md).
+# Not a cache entry, so an old build folder cannot keep pointing elsewhere; the tests take
+# $SPHEREFLAKE_REFERENCE_DIR at run time to use another copy.
+set(SPHEREFLAKE_REFERENCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_executable(sphereflake_test
     bench_smoke_test.cpp

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <tbb/info.h>
 #include <nlohmann/json.hpp>
 
 #include "tests/cli_runner.h"
@@ -92,6 +93,22 @@ TEST_F(CliTest, MemoryGuardRefusesWithBothNumbersAndExitThree) {
     EXPECT_TRUE(fs::is_empty(dir_));
 }
 
+TEST_F(CliTest, ThreadsReportedAreThoseThatRan) {
+    // More threads than cores run on all cores, and say so.
+    const int cores = tbb::info::default_concurrency();
+    const CliRun many = run_cli(dir_, {"render", "--level", "2", "--size", "8", "--threads",
+                                       std::to_string(cores + 6), "--stats", "s.json"});
+    ASSERT_EQ(many.exit_code, 0) << many.err;
+    EXPECT_EQ(nlohmann::json::parse(read_text(dir_ / "s.json"))["threads"], cores);
+    const std::string ran = std::to_string(cores) + (cores == 1 ? " thread\n" : " threads\n");
+    EXPECT_NE(many.out.find(ran), std::string::npos) << many.out;
+
+    const CliRun one =
+        run_cli(dir_, {"render", "--level", "2", "--size", "8", "--threads", "1"});
+    ASSERT_EQ(one.exit_code, 0) << one.err;
+    EXPECT_NE(one.out.find(", 1 thread\n"), std::string::npos) << one.out;
+}
+
 TEST_F(CliTest, RenderWritesImageSummaryAndStats) {
     const CliRun run =
         run_cli(dir_, {"render", "--level", "3", "--size", "48x32", "--spp", "16", "--threads",
@@ -111,7 +128,7 @@ TEST_F(CliTest, RenderWritesImageSummaryAndStats) {
     EXPECT_EQ(stats["width"], 48);
     EXPECT_EQ(stats["height"], 32);
     EXPECT_EQ(stats["spp"], 16);
-    EXPECT_EQ(stats["threads"], 2);
+    EXPECT_EQ(stats["threads"], std::min(2, tbb::info::default_concurrency()));
     EXPECT_EQ(stats["primary_rays"], 48 * 32 * 16);
     EXPECT_EQ(
         stats["rays"].get<std::uint64_t>(),

@@ -1,4 +1,4 @@
-// Image regression against the 2005 program's own pictures (../shared/reference).
+// Image regression against the 2005 program's own pictures (tests/data).
 
 #include <string>
 

@@ -11,7 +11,7 @@
 
 namespace sphereflake::test {
 
-/// ../shared/reference, or $SPHEREFLAKE_REFERENCE_DIR when set.
+/// tests/data (the 2005 program's output), or $SPHEREFLAKE_REFERENCE_DIR when set.
 std::string reference_dir();
 
 /// A backend from the registry, built at `level`.
