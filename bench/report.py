@@ -2,8 +2,15 @@
 """Runs sphereflake_bench (or reads a saved JSON of it) and writes docs/performance.md with
 its tables and plots.
 
-  /usr/bin/python3 bench/report.py               # run the suite (about 10 minutes), then write
-  /usr/bin/python3 bench/report.py --json F.json # write from a saved --benchmark_out JSON
+  /usr/bin/python3 bench/report.py                 # run the suite, then write the report
+  /usr/bin/python3 bench/report.py --levels 6 8 9  # only these levels
+  /usr/bin/python3 bench/report.py --json F.json   # write from a saved JSON of this script
+
+A run is one sphereflake_bench process per level, with Google Benchmark's random
+interleaving of that level's repetitions (all of a level's scenes are held at once; every
+level at once would not fit in memory at level 9), merged into one JSON (bench/results.json).
+Everything the report says about the machine and the build comes from that JSON, never from
+the machine running this script.
 
 It needs matplotlib (Debian: python3-matplotlib, which .ci/bootstrap installs for
 /usr/bin/python3) and checks for it before it starts.
@@ -19,53 +26,11 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 BENCH = os.path.join(ROOT, "build", "bin", "sphereflake_bench")
 DOCS = os.path.join(ROOT, "docs")
-REFERENCE = "embree-spheres"  # what a user would pick instead: every ratio is against it
+EMBREE = ("embree-user", "embree-spheres")  # ratios are against the faster of the two
+KINDS = ("primary", "shadow", "random")
 NAME = re.compile(r"BM_(?P<what>Build|Trace)/(?P<backend>[^/]+)/level:(?P<level>\d+)"
-                  r"(?:/rays:(?P<rays>\w+))?(?:/threads:(?P<threads>\d+))?")
-
-
-def command_output(command):
-    try:
-        return subprocess.run(command, capture_output=True, text=True).stdout.strip()
-    except OSError:
-        return "unknown"
-
-
-def machine(context):
-    cpu = "unknown"
-    try:
-        with open("/proc/cpuinfo") as f:
-            cpu = next(l.split(":", 1)[1].strip() for l in f if l.startswith("model name"))
-    except (OSError, StopIteration):
-        pass
-    return {
-        "cpu": cpu,
-        "cores": context.get("num_cpus"),
-        "compiler": command_output(["c++", "--version"]).splitlines()[0],
-        "embree": command_output(["dpkg-query", "-W", "-f=${Version}", "libembree3-3"]),
-        "date": context.get("date"),
-    }
-
-
-def parse(report):
-    builds, traces = {}, {}
-    for b in report["benchmarks"]:
-        m = NAME.match(b["name"])
-        if not m or b.get("error_occurred"):
-            continue
-        backend, level = m["backend"], int(m["level"])
-        if m["what"] == "Build":
-            seconds = b["real_time"] / {"ms": 1e3, "us": 1e6, "ns": 1e9, "s": 1}[b["time_unit"]]
-            builds[(backend, level)] = (seconds, b["bytes_per_sphere"])
-        else:
-            traces[(backend, level, m["rays"], int(m["threads"]))] = b["rays_per_second"] / 1e6
-    return builds, traces
-
-
-def table(header, rows):
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
-    return "\n".join(lines)
+                  r"(?:/rays:(?P<rays>\w+))?(?:/workers:(?P<workers>\d+))?")
+UNIT = {"ms": 1e3, "us": 1e6, "ns": 1e9, "s": 1}
 
 
 def require_matplotlib():
@@ -91,20 +56,103 @@ def replace_file(path, write):
             os.remove(temporary)
 
 
-def plots(builds, traces, backends, levels, threads):
+class Measure:
+    """A median with the min-max spread of its repetitions (one repetition: all equal)."""
+
+    def __init__(self, median, low, high, cv=None, reps=1):
+        self.median, self.low, self.high, self.cv, self.reps = median, low, high, cv, reps
+
+    def overlaps(self, other):
+        return self.low <= other.high and other.low <= self.high
+
+    def text(self, digits):
+        if self.reps == 1:
+            return f"{self.median:.{digits}f}"
+        return f"{self.median:.{digits}f} ({self.low:.{digits}f}-{self.high:.{digits}f})"
+
+
+def value(row, what):
+    if what == "Build":
+        return row["real_time"] / UNIT[row["time_unit"]]
+    return row["rays_per_second"] / 1e6
+
+
+def parse(report):
+    """(builds, traces, counters): Measures by (backend, level[, kind, workers])."""
+    rows = {}
+    for row in report["benchmarks"]:
+        m = NAME.match(row["name"])
+        if not m or row.get("error_occurred"):
+            continue
+        key = (m["what"], m["backend"], int(m["level"]), m["rays"],
+               int(m["workers"]) if m["workers"] else None)
+        entry = rows.setdefault(key, {"runs": [], "aggregates": {}, "row": row})
+        if row.get("run_type") == "aggregate":
+            entry["aggregates"][row["aggregate_name"]] = row
+        else:
+            entry["runs"].append(row)
+    builds, traces, extra = {}, {}, {}
+    for (what, backend, level, kind, workers), entry in rows.items():
+        agg, runs = entry["aggregates"], entry["runs"]
+        if {"median", "min", "max"} <= agg.keys():
+            measure = Measure(value(agg["median"], what), value(agg["min"], what),
+                              value(agg["max"], what),
+                              agg["cv"]["real_time"] if "cv" in agg else None, len(runs))
+        elif runs:
+            values = sorted(value(r, what) for r in runs)
+            measure = Measure(values[len(values) // 2], values[0], values[-1], None,
+                              len(values))
+        else:
+            continue
+        if what == "Build":
+            builds[(backend, level)] = (measure, entry["row"].get("bytes_per_sphere"))
+        else:
+            traces[(backend, level, kind, workers)] = measure
+            extra[(backend, level, kind, workers)] = entry["row"]
+    return builds, traces, extra
+
+
+def table(header, rows):
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(lines)
+
+
+def faster_embree(measures, key):
+    """The Embree backend's Measure with the larger median rate at `key` (a function of
+    the backend name), or None."""
+    found = [measures[key(b)] for b in EMBREE if key(b) in measures]
+    return max(found, key=lambda m: m.median) if found else None
+
+
+def ratio_text(mine, theirs, higher_is_better=True):
+    if not mine or not theirs:
+        return ""
+    r = mine.median / theirs.median if higher_is_better else theirs.median / mine.median
+    noise = " (within noise)" if mine.reps > 1 and theirs.reps > 1 and mine.overlaps(
+        theirs) else ""
+    return f"{r:.2f}{noise}"
+
+
+def plots(builds, traces, backends, levels, workers):
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 3, figsize=(13, 4), sharey=True)
-    for ax, kind in zip(axes, ["primary", "shadow", "random"]):
+    for ax, kind in zip(axes, KINDS):
         for b in backends:
-            xs = [l for l in levels if (b, l, kind, threads) in traces]
-            ax.plot(xs, [traces[(b, l, kind, threads)] for l in xs], marker="o", label=b)
+            xs = [l for l in levels if (b, l, kind, workers) in traces]
+            ms = [traces[(b, l, kind, workers)] for l in xs]
+            if not xs:
+                continue
+            ax.errorbar(xs, [m.median for m in ms],
+                        yerr=[[m.median - m.low for m in ms], [m.high - m.median for m in ms]],
+                        marker="o", capsize=3, label=b)
         ax.set_yscale("log")
-        ax.set_title(f"{kind} rays, {threads} threads")
+        ax.set_title(f"{kind} rays, {workers} worker threads")
         ax.set_xlabel("level")
         ax.grid(True, which="both", alpha=0.3)
-    axes[0].set_ylabel("Mrays/s")
-    axes[0].legend()
+    axes[0].set_ylabel("Mrays/s (median, min-max)")
+    axes[0].legend(fontsize=8)
     fig.tight_layout()
     replace_file(os.path.join(DOCS, "performance_throughput.png"),
                  lambda path: fig.savefig(path, dpi=90))
@@ -112,61 +160,114 @@ def plots(builds, traces, backends, levels, threads):
     fig, ax = plt.subplots(figsize=(6, 4))
     for b in backends:
         xs = [l for l in levels if (b, l) in builds]
-        ax.plot(xs, [builds[(b, l)][0] for l in xs], marker="o", label=b)
+        if xs:
+            ax.plot(xs, [builds[(b, l)][0].median for l in xs], marker="o", label=b)
     ax.set_yscale("log")
     ax.set_xlabel("level")
-    ax.set_ylabel("build seconds")
+    ax.set_ylabel("build seconds (median)")
     ax.set_title("build time")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend()
+    ax.legend(fontsize=8)
     fig.tight_layout()
     replace_file(os.path.join(DOCS, "performance_build.png"),
                  lambda path: fig.savefig(path, dpi=90))
 
 
+def describe_run(context, source):
+    c = context
+    loads = c.get("sphereflake_load_avg_by_level") or {"all": c.get("load_avg")}
+    load_text = "; ".join(f"level {l}: " + " ".join(f"{x:.2f}" for x in v)
+                          for l, v in loads.items() if v)
+    lines = [
+        f"Generated by `/usr/bin/python3 bench/report.py` from {source}, a run of commit "
+        f"`{c.get('sphereflake_commit', 'unknown')}` ({c.get('sphereflake_build_type', '?')} "
+        f"build, {c.get('sphereflake_compiler', '?')}, Embree {c.get('embree_version', '?')}) "
+        f"on `{c.get('host_name', '?')}`, {c.get('num_cpus', '?')} CPUs at "
+        f"{c.get('mhz_per_cpu', '?')} MHz, started {c.get('date', '?')}.",
+        "",
+        f"- Rays: primary = the default view at {c.get('image_side', '?')}^2 with 4 samples "
+        f"({int(c.get('rays_primary', 0)):,} rays); random = {int(c.get('rays_random', 0)):,} "
+        "seeded rays from a ball of radius 3 through the flake's ball; shadow = the shadow rays "
+        "of skiparray's lit primary hits (their count per level is in the table of work per "
+        "ray). Every backend's answers were checked against skiparray's before it was timed.",
+        f"- Load average (1, 5, 15 min) when each level's run started: {load_text}. The "
+        "machine is shared and noisy; every figure is the median of its repetitions with "
+        "their min-max in brackets, and a ratio whose two min-max ranges overlap is marked "
+        "within noise.",
+        f"- Repetitions: {', '.join(sorted(set(c.get('sphereflake_repetitions', ['?']))))}.",
+    ]
+    if c.get("library_build_type") == "debug":
+        lines.append("- Google Benchmark reports its library as a debug build (Debian 12's "
+                     "package): that concerns its own bookkeeping between iterations, which "
+                     "the timed loops do not include; the project's code is a "
+                     f"{c.get('sphereflake_build_type', '?')} build.")
+    isas = {k[len("isa:"):]: v for k, v in c.items() if k.startswith("isa:")}
+    if isas:
+        lines.append("- Instruction set each backend ran: " +
+                     ", ".join(f"{k} {v}" for k, v in sorted(isas.items())) + ".")
+    return lines
+
+
 def write(report, source):
-    builds, traces = parse(report)
+    builds, traces, extra = parse(report)
+    if not builds and not traces:
+        sys.exit("report.py: the JSON holds no sphereflake benchmark rows")
     backends = sorted({b for b, _ in builds} | {b for b, *_ in traces},
-                      key=lambda b: (b != "skiparray", b))
+                      key=lambda b: (b.startswith("embree"), b))
     levels = sorted({l for _, l in builds} | {l for _, l, *_ in traces})
-    threads = max(t for *_, t in traces)
-    info = machine(report.get("context", {}))
-    out = ["# Performance", "",
-           f"Generated by `/usr/bin/python3 bench/report.py` from {source}. Machine: {info['cpu']}, "
-           f"{info['cores']} cores; {info['compiler']}; Embree {info['embree']}; "
-           f"run {info['date']}. Trace rates are rays per second on real time; primary rays "
-           "are the default view (1024^2, 4 spp, unless --image changed it), shadow rays those of skiparray's lit hits, "
-           "random rays as many seeded rays through the flake's ball. Every backend's answers "
-           "were checked against skiparray's before it was timed. The machine is shared and "
-           "noisy: compare backends by the ratios, which come from one run.", "",
-           "![Throughput against level](performance_throughput.png)", "",
-           "![Build time against level](performance_build.png)", ""]
-    for t in sorted({t for *_, t in traces}, reverse=True):
-        out += [f"## Mrays/s, {t} thread{'s' if t > 1 else ''}", ""]
+    all_workers = sorted({w for *_, w in traces}, reverse=True)
+    out = ["# Performance", ""] + describe_run(report.get("context", {}), source) + [
+        "", "![Throughput against level](performance_throughput.png)", "",
+        "![Build time against level](performance_build.png)", ""]
+    for w in all_workers:
+        out += [f"## Mrays/s, {w} worker thread{'s' if w > 1 else ''}", "",
+                "Ratios are to the faster of embree-user and embree-spheres at the same "
+                "level, ray kind and thread count (above 1: faster than Embree).", ""]
         rows = []
         for l in levels:
             for b in backends:
-                cells = [traces.get((b, l, k, t)) for k in ("primary", "shadow", "random")]
+                cells = [traces.get((b, l, k, w)) for k in KINDS]
                 if all(c is None for c in cells):
                     continue
-                ref = [traces.get((REFERENCE, l, k, t)) for k in ("primary", "shadow", "random")]
-                ratio = [f"{c / r:.2f}" if c and r else "" for c, r in zip(cells, ref)]
-                rows.append([l, b] + [f"{c:.2f}" if c else "" for c in cells] + ratio)
-        out += [table(["level", "backend", "primary", "shadow", "random",
-                       f"primary / {REFERENCE}", f"shadow / {REFERENCE}",
-                       f"random / {REFERENCE}"], rows), ""]
-    out += ["## Build", ""]
+                refs = [faster_embree(traces, lambda e: (e, l, k, w)) for k in KINDS]
+                rows.append([l, b] + [c.text(2) if c else "" for c in cells] +
+                            [ratio_text(c, r) for c, r in zip(cells, refs)])
+        out += [table(["level", "backend"] + list(KINDS) +
+                      [f"{k} / faster Embree" for k in KINDS], rows), ""]
+    out += ["## Work per ray", "",
+            "Rays per set, and for the backends that count their walk (an untimed counting "
+            "instantiation), nodes visited and sphere tests per ray "
+            f"({all_workers[-1] if all_workers else 1} worker row; counts do not depend on "
+            "threads).", ""]
+    rows = []
+    w = all_workers[-1] if all_workers else 1
+    for l in levels:
+        for b in backends:
+            for k in KINDS:
+                row = extra.get((b, l, k, w))
+                if not row:
+                    continue
+                nodes, tests = row.get("nodes_per_ray"), row.get("sphere_tests_per_ray")
+                rows.append([l, b, k, f"{int(row.get('rays', 0)):,}",
+                             f"{nodes:.1f}" if nodes is not None else "",
+                             f"{tests:.2f}" if tests is not None else ""])
+    out += [table(["level", "backend", "rays", "ray count", "nodes / ray", "sphere tests / ray"],
+                  rows), ""]
+    out += ["## Build", "", "Seconds (median, min-max), and the ratio of the faster Embree "
+            "build's time to this one's (above 1: faster than Embree).", ""]
     rows = []
     for l in levels:
         for b in backends:
             if (b, l) not in builds:
                 continue
-            s, bps = builds[(b, l)]
-            r = builds.get((REFERENCE, l), (None,))[0]
-            rows.append([l, b, f"{s:.4f}", f"{s / r:.2f}" if r else "", f"{bps:.1f}"])
-    out += [table(["level", "backend", "build s", f"/ {REFERENCE}", "bytes per sphere"], rows),
-            ""]
-    plots(builds, traces, backends, levels, threads)
+            m, bps = builds[(b, l)]
+            ref = [builds[(e, l)][0] for e in EMBREE if (e, l) in builds]
+            fastest = min(ref, key=lambda x: x.median) if ref else None
+            rows.append([l, b, m.text(4), ratio_text(m, fastest, higher_is_better=False),
+                         f"{bps:.1f}" if bps is not None else ""])
+    out += [table(["level", "backend", "build s", "faster Embree / this", "bytes per sphere"],
+                  rows), ""]
+    plots(builds, traces, backends, levels, all_workers[0] if all_workers else 1)
 
     def write_markdown(path):
         with open(path, "w") as f:
@@ -176,24 +277,58 @@ def write(report, source):
     print(f"wrote docs/performance.md and its plots ({len(builds)} builds, {len(traces)} traces)")
 
 
+def run_suite(levels, image, out):
+    """One process per level, its repetitions randomly interleaved; one merged JSON."""
+    if not os.path.exists(BENCH):
+        sys.exit(f"report.py: {BENCH} is missing; build it first "
+                 "(cmake --build build --target sphereflake_bench, or bash .ci/bootstrap test)")
+    merged = None
+    for level in levels:
+        part = f"{out}.level{level}.tmp"
+        command = [BENCH, f"--benchmark_filter=/level:{level}/",
+                   "--benchmark_enable_random_interleaving=true",
+                   f"--benchmark_out={part}", "--benchmark_out_format=json"]
+        if image:
+            command.append(f"--image={image}")
+        print("report.py: " + " ".join(command), flush=True)
+        status = subprocess.run(command).returncode
+        if status != 0:
+            sys.exit(f"report.py: sphereflake_bench failed at level {level} (exit {status})")
+        with open(part) as f:
+            run = json.load(f)
+        os.remove(part)
+        if merged is None:
+            merged = run
+            merged["context"]["sphereflake_load_avg_by_level"] = {}
+            merged["context"]["sphereflake_repetitions"] = []
+        else:
+            merged["benchmarks"] += run["benchmarks"]
+        merged["context"]["sphereflake_load_avg_by_level"][str(level)] = run["context"].get(
+            "load_avg")
+        merged["context"]["sphereflake_repetitions"] += sorted(
+            {f"{m.group(1)} {m.group(2)}" for b in run["benchmarks"]
+             if (m := re.match(r"BM_(Build|Trace)/.*?/repeats:(\d+)", b["name"]))})
+
+    def write_json(path):
+        with open(path, "w") as f:
+            json.dump(merged, f, indent=1)
+
+    replace_file(out, write_json)
+    return out
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--json", help="a saved sphereflake_bench --benchmark_out JSON")
+    parser.add_argument("--json", help="a saved JSON of this script (or of sphereflake_bench)")
     parser.add_argument("--out", default=os.path.join(HERE, "results.json"),
-                        help="where a new run saves its JSON")
+                        help="where a new run saves its JSON (default bench/results.json)")
+    parser.add_argument("--levels", type=int, nargs="+", default=list(range(3, 10)),
+                        help="levels to run (default 3 to 9)")
+    parser.add_argument("--image", type=int, help="sphereflake_bench --image=N")
     args = parser.parse_args()
     require_matplotlib()
-    source = args.json
-    if not source:
-        if not os.path.exists(BENCH):
-            sys.exit(f"report.py: {BENCH} is missing; build it first "
-                 "(cmake --build build --target sphereflake_bench, or bash .ci/bootstrap test)")
-        status = subprocess.run([BENCH, f"--benchmark_out={args.out}",
-                                 "--benchmark_out_format=json"]).returncode
-        if status != 0:
-            sys.exit(f"report.py: sphereflake_bench failed (exit {status})")
-        source = args.out
+    source = args.json or run_suite(args.levels, args.image, args.out)
     with open(source) as f:
         report = json.load(f)
     write(report, f"`{os.path.relpath(source, ROOT)}`")

@@ -1,7 +1,14 @@
 // sphereflake_bench: every backend built and traced on the same rays, per level.
 //
 //   BM_Build/<backend>/level:N                         generation + structure, one backend
-//   BM_Trace/<backend>/level:N/rays:<kind>/threads:T   one pass over a ray set
+//   BM_Trace/<backend>/level:N/rays:<kind>/workers:T   one pass over a ray set on T threads
+//
+// (`workers`, not `threads`: Google Benchmark's own /threads:N means N copies of the
+// benchmark body, which this is not; its JSON says threads 1 for every row.)
+// Every benchmark runs repetitions (kTraceRepetitions; builds fewer at the deepest levels,
+// where one takes up to a minute) with min and max added to Google Benchmark's aggregates.
+// bench/report.py runs one level per process with random interleaving, so that a slow
+// spell of the machine falls on every backend of the level alike.
 //
 // Ray sets are built once per level outside the timed loops; scenes built by BM_Build are
 // kept for that level's traces. Before a backend is timed on a ray set, its answers are
@@ -11,16 +18,20 @@
 // skiparray counts a node once per ray of its packet, and a sphere test only where a ray
 // passes within the radius (the lane projection rejects the rest without one).
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <benchmark/benchmark.h>
 #include <tbb/info.h>
 
 #include "backends/registry.h"
+#include "bench/bench_context.h"
 #include "bench/bench_rays.h"
 #include "core/flake.h"
 
@@ -32,6 +43,11 @@ constexpr int kFirstLevel = 3, kLastLevel = 9;
 constexpr std::uint64_t kRandomSeed = 9;
 // --image=N: side of the primary view (default 1024, 4 spp); random rays are N^2.
 int g_image = 1024;
+constexpr int kTraceRepetitions = 5;
+/// Builds at levels 8 and 9 take seconds to a minute each (Embree): fewer repetitions there.
+int build_repetitions(int level) {
+    return level >= 9 ? 1 : level >= 8 ? 3 : 5;
+}
 // Backends that are not exact against skiparray must still name the same sphere on this
 // share of rays: skiparray-2005 (double) and embree-spheres (Embree's intersector).
 constexpr double kMinAgreement = 0.99;
@@ -150,8 +166,21 @@ void trace_benchmark(benchmark::State& state, std::string key, int level, RayKin
     const BuildStats& stats = backend.stats();
     state.counters["rays_per_second"] =
         benchmark::Counter(double(set.size()), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["rays"] = double(set.size());
     state.counters["bytes_per_sphere"] =
         double(stats.memory_bytes) / double(stats.sphere_count);
+}
+
+/// Min and max beside Google Benchmark's mean, median, stddev and cv: the spread the report
+/// shows and compares.
+benchmark::internal::Benchmark* with_spread(benchmark::internal::Benchmark* b) {
+    return b
+        ->ComputeStatistics(
+            "min",
+            [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); })
+        ->ComputeStatistics("max", [](const std::vector<double>& v) {
+            return *std::max_element(v.begin(), v.end());
+        });
 }
 
 void register_benchmarks() {
@@ -162,23 +191,26 @@ void register_benchmarks() {
         for (const BackendInfo& info : backend_registry()) {
             if (info.key.rfind("bruteforce", 0) == 0 || level > info.max_level) continue;
             const std::string tag = info.key + "/level:" + std::to_string(level);
-            benchmark::RegisterBenchmark(("BM_Build/" + tag).c_str(), build_benchmark, info.key,
-                                         level)
+            with_spread(benchmark::RegisterBenchmark(("BM_Build/" + tag).c_str(),
+                                                     build_benchmark, info.key, level))
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime()
-                ->Iterations(level >= 8 ? 1 : 3);  // a level-9 Embree build takes 30 s
+                ->Iterations(level >= 8 ? 1 : 3)  // a level-9 Embree build takes 30 s
+                ->Repetitions(build_repetitions(level));
         }
         for (const BackendInfo& info : backend_registry()) {
             if (info.key.rfind("bruteforce", 0) == 0 || level > info.max_level) continue;
             for (RayKind kind : {RayKind::kPrimary, RayKind::kShadow, RayKind::kRandom})
                 for (int threads : thread_counts)
-                    benchmark::RegisterBenchmark(
-                        ("BM_Trace/" + info.key + "/level:" + std::to_string(level) +
-                         "/rays:" + to_string(kind) + "/threads:" + std::to_string(threads))
-                            .c_str(),
-                        trace_benchmark, info.key, level, kind, threads)
+                    with_spread(
+                        benchmark::RegisterBenchmark(
+                            ("BM_Trace/" + info.key + "/level:" + std::to_string(level) +
+                             "/rays:" + to_string(kind) + "/workers:" + std::to_string(threads))
+                                .c_str(),
+                            trace_benchmark, info.key, level, kind, threads))
                         ->Unit(benchmark::kMillisecond)
-                        ->UseRealTime();
+                        ->UseRealTime()
+                        ->Repetitions(kTraceRepetitions);
         }
     }
 }
@@ -187,24 +219,40 @@ void register_benchmarks() {
 }  // namespace sphereflake::bench
 
 int main(int argc, char** argv) {
+    namespace sb = sphereflake::bench;
     // Our one flag, taken out before Google Benchmark reads the rest.
     int kept = 1;
+    bool listing = false;
     for (int i = 1; i < argc; ++i) {
-        const std::string arg = argv[i];
+        const std::string_view arg = argv[i];
         if (arg.rfind("--image=", 0) == 0) {
-            sphereflake::bench::g_image = std::atoi(arg.c_str() + 8);
-            if (sphereflake::bench::g_image < 8 || sphereflake::bench::g_image > 8192) {
-                std::fprintf(stderr, "sphereflake_bench: --image must be 8 to 8192\n");
+            const auto side = sb::parse_image_side(arg.substr(8));
+            if (!side) {
+                std::fprintf(stderr,
+                             "sphereflake_bench: --image: '%s' is not a whole number from %d "
+                             "to %d\n",
+                             argv[i] + 8, sb::kMinImage, sb::kMaxImage);
                 return 2;
             }
-        } else {
-            argv[kept++] = argv[i];
+            sb::g_image = *side;
+            continue;
         }
+        if (arg == "--help" || arg == "-h")
+            std::printf(
+                "sphereflake_bench [--image=N] [Google Benchmark flags]\n"
+                "  --image=N   side of the primary view, %d to %d (default 1024, 4 spp);\n"
+                "              random rays are N^2. Recorded in the JSON context.\n\n",
+                sb::kMinImage, sb::kMaxImage);
+        listing |= arg.rfind("--benchmark_list_tests", 0) == 0 &&
+                   arg != "--benchmark_list_tests=false";
+        argv[kept++] = argv[i];
     }
     argc = kept;
-    sphereflake::bench::register_benchmarks();
+    sb::register_benchmarks();
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+    sb::add_run_context(sb::g_image);
+    if (!listing) sb::warm_up();
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     return sphereflake::bench::g_failed ? 1 : 0;

@@ -1,6 +1,8 @@
 // The benchmark binary runs, names every backend, and reports its counters. No timings are
 // asserted: they belong to the benchmark itself.
 
+#include <sys/wait.h>
+
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -27,8 +29,14 @@ TEST(BenchSmoke, EveryBackendAppearsWithItsCounters) {
         const std::string build = "BM_Build/" + info.key + "/level:3";
         const std::string trace = "BM_Trace/" + info.key + "/level:3/rays:";
         int builds = 0, traces = 0;
+        int medians = 0;
         for (const auto& b : report["benchmarks"]) {
             const std::string name = b["name"];
+            if (b["run_type"] == "aggregate") {
+                // Repetitions come with their median and spread for the report.
+                medians += b["aggregate_name"] == "median" && name.rfind(trace, 0) == 0;
+                continue;
+            }
             if (name.rfind(build + "/", 0) == 0) {
                 ++builds;
                 EXPECT_TRUE(b.contains("bytes_per_sphere")) << name;
@@ -46,10 +54,29 @@ TEST(BenchSmoke, EveryBackendAppearsWithItsCounters) {
                 }
             }
         }
-        EXPECT_EQ(builds, 1) << info.key;
-        EXPECT_GE(traces, 3) << info.key;  // primary, shadow, random (x thread counts)
+        EXPECT_EQ(builds, 5) << info.key;      // one per repetition
+        EXPECT_GE(traces, 3 * 5) << info.key;  // primary, shadow, random (x workers) x 5
+        EXPECT_EQ(medians * 5, traces) << info.key;
     }
+    // The run says what it was: its commit, build, Embree and the ray sets it timed.
+    const auto& context = report["context"];
+    for (const char* key : {"sphereflake_commit", "sphereflake_build_type",
+                            "sphereflake_compiler", "embree_version", "workers_all"})
+        EXPECT_FALSE(context.value(key, "").empty()) << key;
+    EXPECT_EQ(context["image_side"], "32");
+    EXPECT_EQ(context["rays_primary"], "4096");
+    EXPECT_EQ(context["rays_random"], "1024");
     std::filesystem::remove_all(dir);
+}
+
+TEST(BenchSmoke, ImageSideIsParsedStrictly) {
+    for (const char* bad : {"64abc", "", "-64", "7", "8193", "1e3"}) {
+        const std::string command = std::string(SPHEREFLAKE_BENCH) + " --image=" + bad +
+                                    " --benchmark_list_tests > /dev/null 2>&1";
+        const int status = std::system(command.c_str());
+        ASSERT_TRUE(WIFEXITED(status)) << bad;
+        EXPECT_EQ(WEXITSTATUS(status), 2) << "--image=" << bad;
+    }
 }
 
 }  // namespace

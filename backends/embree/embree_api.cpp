@@ -11,6 +11,11 @@
 #include "core/sphere_test.h"
 
 namespace sphereflake {
+
+std::string embree_version() {
+    return RTC_VERSION_STRING;
+}
+
 namespace {
 
 // The sphere a shadow ray leaves travels in the ray's id field, which every query path

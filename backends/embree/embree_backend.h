@@ -28,6 +28,9 @@ struct EmbreeOptions {
 /// std::invalid_argument naming the bad part and what is allowed.
 EmbreeOptions parse_embree_options(const std::string& text);
 
+/// The Embree version this program was built against ("3.13.5"), for benchmark contexts.
+std::string embree_version();
+
 /// How the spheres reach Embree.
 enum class EmbreeGeometry {
     kUser,     ///< user geometry: our bounds, intersect and occluded callbacks

@@ -1,0 +1,51 @@
+#include "bench/bench_context.h"
+
+#include <charconv>
+#include <string>
+
+#include <benchmark/benchmark.h>
+#include <tbb/info.h>
+
+#include "backends/embree/embree_backend.h"
+#include "backends/registry.h"
+#include "bench/bench_rays.h"
+#include "commit_stamp.h"
+
+namespace sphereflake::bench {
+
+std::optional<int> parse_image_side(std::string_view value) {
+    int side = 0;
+    const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), side);
+    if (error != std::errc{} || end != value.data() + value.size() || value.empty() ||
+        value.front() == '-' || side < kMinImage || side > kMaxImage)
+        return std::nullopt;
+    return side;
+}
+
+void add_run_context(int image_side) {
+    const auto rays = [](std::uint64_t n) { return std::to_string(n); };
+    const std::uint64_t pixels = std::uint64_t(image_side) * std::uint64_t(image_side);
+    benchmark::AddCustomContext("sphereflake_commit", SPHEREFLAKE_COMMIT);
+    benchmark::AddCustomContext("sphereflake_build_type", SPHEREFLAKE_BUILD_TYPE);
+    benchmark::AddCustomContext("sphereflake_compiler", SPHEREFLAKE_COMPILER);
+    benchmark::AddCustomContext("embree_version", embree_version());
+    benchmark::AddCustomContext("image_side", std::to_string(image_side));
+    benchmark::AddCustomContext("rays_primary", rays(pixels * 4));  // 4 samples per pixel
+    benchmark::AddCustomContext("rays_random", rays(pixels));
+    benchmark::AddCustomContext("rays_shadow", "per level: the rays counter of each row");
+    benchmark::AddCustomContext("workers_all",
+                                std::to_string(tbb::info::default_concurrency()));
+    // The load average at the start is Google Benchmark's own "load_avg".
+}
+
+void warm_up() {
+    const std::vector<Ray> set = random_rays(1 << 14, 1);
+    for (const BackendInfo& info : backend_registry()) {
+        if (info.key.rfind("bruteforce", 0) == 0) continue;
+        const std::unique_ptr<Backend> backend = create_backend(info.key);
+        backend->build(3);
+        trace(*backend, set, false, tbb::info::default_concurrency(), false);
+    }
+}
+
+}  // namespace sphereflake::bench
