@@ -1,5 +1,6 @@
 #include "core/flake.h"
 
+#include <array>
 #include <cmath>
 
 #include "core/exact_math.h"
@@ -49,31 +50,44 @@ void frame_of(const glm::dvec3& axis, glm::dvec3& b1, glm::dvec3& b2) {
     b1 = cross(n, b2);
 }
 
+/// The sines and cosines of the ring angles. The 2005 running angle starts at 0 at every
+/// node and takes the same nine values there, so they are computed once, with the very
+/// calls and steps of 2005 (same bits), instead of 18 transcendentals per node (sin/cos were
+/// 17% of a level-9 build).
+struct RingAngles {
+    std::array<double, 9> sin, cos;
+
+    RingAngles() {
+        const double pi = M_PI;
+        const double lower_step = (2 * pi) / 6, upper_step = (2 * pi) / 3;
+        double angle = 0;  // one running angle across both rings, as in 2005
+        for (int i = 0; i < 9; ++i) {
+            // Through a volatile, so that the compiler cannot fold the calls: GCC at -O3
+            // folds them to correctly rounded constants, and cos of the ninth angle then
+            // differs from glibc's, which the 2005 program called, in its last bit.
+            const volatile double at = angle;
+            sin[static_cast<std::size_t>(i)] = std::sin(at);
+            cos[static_cast<std::size_t>(i)] = std::cos(at);
+            angle += i < 6 ? lower_step : upper_step;
+            if (i == 5) angle -= lower_step / 3;
+        }
+    }
+};
+
 }  // namespace
 
 std::array<ChildPlacement, 9> place_children(const glm::dvec3& center, const glm::dvec3& axis,
                                              double radius, double child_radius) {
+    static const RingAngles ring;
     glm::dvec3 b1, b2;
     frame_of(axis, b1, b2);
-    const double pi = M_PI;
-    const double lower_step = (2 * pi) / 6, upper_step = (2 * pi) / 3;
     const double distance = radius + child_radius;
 
     std::array<ChildPlacement, 9> children;
-    double angle = 0;  // one running angle across both rings, as in 2005
-    auto place = [&](int i, double lift) {
-        const glm::dvec3 dir =
-            normalize((axis * lift + b1 * std::sin(angle)) + b2 * std::cos(angle));
-        children[static_cast<std::size_t>(i)] = {center + dir * distance, dir};
-    };
-    for (int i = 0; i < 6; ++i) {
-        place(i, -0.2);
-        angle += lower_step;
-    }
-    angle -= lower_step / 3;
-    for (int i = 6; i < 9; ++i) {
-        place(i, 0.6);
-        angle += upper_step;
+    for (std::size_t i = 0; i < 9; ++i) {
+        const double lift = i < 6 ? -0.2 : 0.6;  // lower ring of 6, then upper ring of 3
+        const glm::dvec3 dir = normalize((axis * lift + b1 * ring.sin[i]) + b2 * ring.cos[i]);
+        children[i] = {center + dir * distance, dir};
     }
     return children;
 }
