@@ -25,8 +25,8 @@ BuildStats SkipArray::build_structure(int level) {
                       .skip = static_cast<std::uint32_t>(depth.subtree_size)};
     }
     count_ = layout.sphere_count();
-    nodes_.reset(new SkipNode[count_]);  // raw: the generator writes every slot once
-    SkipNode* nodes = nodes_.get();
+    nodes_ = LargeArray<SkipNode>(count_);  // uninitialised: the generator writes every slot
+    SkipNode* nodes = nodes_.data();
     generate_flake(layout, [&](const FlakeNode& n) {
         nodes[n.index] = SkipNode{glm::vec3(n.center), static_cast<std::uint32_t>(n.depth)};
     });
@@ -49,7 +49,7 @@ void SkipArray::walk_packet(const FloatRay* rays, int n, float* closest_out,
         tnear[l] = r.tnear, closest[l] = r.tfar;
         live |= 1u << l;
     }
-    const SkipNode* const nodes = nodes_.get();
+    const SkipNode* const nodes = nodes_.data();
     const std::uint64_t count = live ? count_ : 0;
     std::uint64_t i = 0;
     while (i < count) {

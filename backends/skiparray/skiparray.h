@@ -12,6 +12,7 @@
 #include "core/backend.h"
 #include "core/flake.h"
 #include "core/float_ray.h"
+#include "core/large_array.h"
 
 namespace sphereflake {
 
@@ -53,7 +54,7 @@ class SkipArray final : public Backend {
     void trace_packets(std::span<const Ray> rays, Result&& result,
                        TraversalCounts* counts = nullptr) const;
 
-    std::unique_ptr<SkipNode[]> nodes_;
+    LargeArray<SkipNode> nodes_;
     std::uint64_t count_ = 0;
     std::array<SkipDepth, kMaxFlakeLevel> depths_{};
 };
