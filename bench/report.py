@@ -274,7 +274,63 @@ def write(report, source):
             f.write("\n".join(out))
 
     replace_file(os.path.join(DOCS, "performance.md"), write_markdown)
-    print(f"wrote docs/performance.md and its plots ({len(builds)} builds, {len(traces)} traces)")
+    update_readme(readme_summary(report, builds, traces, source))
+    print(f"wrote docs/performance.md, its plots and README's summary ({len(builds)} builds, "
+          f"{len(traces)} traces)")
+
+
+README = os.path.join(ROOT, "README.md")
+README_BEGIN = "<!-- performance summary: written by bench/report.py, do not edit -->"
+README_END = "<!-- end of performance summary -->"
+SUMMARY_LEVELS = (6, 8, 9)
+
+
+def readme_summary(report, builds, traces, source):
+    """The README's speed table: the same run as docs/performance.md, fewer rows."""
+    c = report.get("context", {})
+    w = max((w for *_, w in traces), default=1)
+    lines = [README_BEGIN, "",
+             f"From {source} (commit `{c.get('sphereflake_commit', '?')}`, "
+             f"{c.get('date', '?')}, `{c.get('host_name', '?')}`, {c.get('num_cpus', '?')} "
+             f"CPUs), the run [docs/performance.md](docs/performance.md) shows in full: "
+             f"median Mrays/s on {w} threads, and in brackets the ratio to the faster Embree "
+             "backend of the same run (above 1: faster than Embree; `~` within noise).", "",
+             "| level | backend | build s | bytes/sphere | primary | shadow | random |",
+             "|---|---|---|---|---|---|---|"]
+    backends = sorted({b for b, *_ in traces}, key=lambda b: (b.startswith("embree"), b))
+    for l in SUMMARY_LEVELS:
+        for b in backends:
+            cells = []
+            for k in KINDS:
+                m = traces.get((b, l, k, w))
+                ref = faster_embree(traces, lambda e: (e, l, k, w))
+                if not m:
+                    cells.append("")
+                    continue
+                ratio = ratio_text(m, ref).replace(" (within noise)", "~")
+                cells.append(f"{m.median:.2f} ({ratio})" if ratio else f"{m.median:.2f}")
+            if not any(cells):
+                continue
+            build = builds.get((b, l))
+            lines.append(f"| {l} | {b} | " +
+                         (f"{build[0].median:.3f} | {build[1]:.1f}" if build else " | ") +
+                         " | " + " | ".join(cells) + " |")
+    return "\n".join(lines + ["", README_END])
+
+
+def update_readme(text):
+    with open(README) as f:
+        readme = f.read()
+    begin, end = readme.find(README_BEGIN), readme.find(README_END)
+    if begin < 0 or end < begin:
+        print("report.py: README.md has no performance summary markers; left as it is")
+        return
+
+    def write_readme(path):
+        with open(path, "w") as f:
+            f.write(readme[:begin] + text + readme[end + len(README_END):])
+
+    replace_file(README, write_readme)
 
 
 def run_suite(levels, image, out):
