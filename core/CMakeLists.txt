@@ -2,6 +2,8 @@ add_library(sphereflake_core STATIC
     atomic_file.cpp
     backend.cpp
     camera.cpp
+    cost_image.cpp
+    cost_map.cpp
     flake.cpp
     float_ray.cpp
     image.cpp
