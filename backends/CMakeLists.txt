@@ -2,14 +2,23 @@
 add_library(sphereflake_skiparray STATIC skiparray/skiparray.cpp)
 add_library(sphereflake_skiparray_2005 STATIC skiparray-2005/skiparray_2005.cpp)
 add_library(sphereflake_bruteforce STATIC bruteforce/bruteforce.cpp)
-foreach(backend skiparray skiparray_2005 bruteforce)
+# What the SIMD layouts share: ISA choice, lanes, the lane-wise sphere test.
+include(common/isa_variants.cmake)
+add_library(sphereflake_simd_common STATIC common/isa.cpp)
+
+add_library(sphereflake_flake_wide STATIC flake-wide/flake_wide.cpp)
+sphereflake_isa_variants(sphereflake_flake_wide wide_kernels flake-wide/wide_walk.cpp)
+target_link_libraries(sphereflake_flake_wide PUBLIC sphereflake_simd_common)
+
+foreach(backend skiparray skiparray_2005 bruteforce simd_common flake_wide)
     target_link_libraries(sphereflake_${backend} PUBLIC sphereflake::core)
 endforeach()
 
 add_library(sphereflake_backends STATIC registry.cpp)
 add_library(sphereflake::backends ALIAS sphereflake_backends)
 target_link_libraries(sphereflake_backends PUBLIC
-    sphereflake_skiparray sphereflake_skiparray_2005 sphereflake_bruteforce)
+    sphereflake_skiparray sphereflake_skiparray_2005 sphereflake_bruteforce
+    sphereflake_flake_wide)
 
 # Embree 4 first, Embree 3 (Debian 12) otherwise; only backends/embree/ sees its headers.
 find_package(embree 3 REQUIRED)

@@ -6,7 +6,9 @@
 #include <utility>
 
 #include "backends/bruteforce/bruteforce.h"
+#include "backends/common/isa.h"
 #include "backends/embree/embree_backend.h"
+#include "backends/flake-wide/flake_wide.h"
 #include "backends/skiparray-2005/skiparray_2005.h"
 #include "backends/skiparray/skiparray.h"
 
@@ -51,6 +53,17 @@ std::span<const BackendInfo> backend_registry() {
                          "stackless skip-array walk in float: 16-byte nodes, tight per-depth "
                          "bounds, robust sphere test (default)",
                          kMaxFlakeLevel, "bruteforce"),
+        BackendInfo{
+            "flake-wide",
+            "the flake's 9-ary tree, 9 children a family in SIMD lanes (12 bytes/sphere), "
+            "nearest first; isa=" +
+                std::string(isa_name(best_isa())) + " (this CPU: " + supported_isa_names() +
+                "), walk=auto|single|packet",
+            kMaxFlakeLevel, &FlakeWide::estimate_bytes,
+            [](const std::string& options) -> std::unique_ptr<Backend> {
+                return std::make_unique<FlakeWide>(options);
+            },
+            "bruteforce"},
         entry<SkipArray2005>("skiparray-2005",
                              "the 2005 program's 72-byte double skip array, bit-exact with "
                              "its pictures",

@@ -20,6 +20,7 @@
 #include <benchmark/benchmark.h>
 #include <tbb/info.h>
 
+#include "backends/common/isa.h"
 #include "backends/registry.h"
 #include "bench/bench_rays.h"
 #include "core/flake.h"
@@ -146,6 +147,10 @@ void trace_benchmark(benchmark::State& state, std::string key, int level, RayKin
     if (const auto& c = counts[slot]) {
         state.counters["nodes_per_ray"] = double(c->nodes) / double(c->rays);
         state.counters["sphere_tests_per_ray"] = double(c->sphere_tests) / double(c->rays);
+        if (c->bound_tests)
+            state.counters["bound_tests_per_ray"] = double(c->bound_tests) / double(c->rays);
+        if (c->packets)
+            state.counters["nodes_per_packet"] = double(c->packet_nodes) / double(c->packets);
     }
     const BuildStats& stats = backend.stats();
     state.counters["rays_per_second"] =
@@ -154,29 +159,44 @@ void trace_benchmark(benchmark::State& state, std::string key, int level, RayKin
         double(stats.memory_bytes) / double(stats.sphere_count);
 }
 
+/// Every registry key, then flake-wide with each walk forced and at each narrower ISA this
+/// CPU runs: the rows docs/layouts.md compares the walks and ISAs with.
+std::vector<std::string> bench_specs() {
+    std::vector<std::string> specs;
+    for (const BackendInfo& info : backend_registry()) specs.push_back(info.key);
+    specs.push_back("flake-wide:walk=single");
+    specs.push_back("flake-wide:walk=packet");
+    for (Isa isa : {Isa::kAvx2, Isa::kSse2})
+        if (isa != best_isa() && cpu_supports(isa))
+            specs.push_back("flake-wide:isa=" + std::string(isa_name(isa)));
+    return specs;
+}
+
 void register_benchmarks() {
     const int all = tbb::info::default_concurrency();
     std::vector<int> thread_counts = {1};
     if (all > 1) thread_counts.push_back(all);
     for (int level = kFirstLevel; level <= kLastLevel; ++level) {
-        for (const BackendInfo& info : backend_registry()) {
+        for (const std::string& key : bench_specs()) {
+            const BackendInfo& info = *find_backend(key);
             if (info.key.rfind("bruteforce", 0) == 0 || level > info.max_level) continue;
-            const std::string tag = info.key + "/level:" + std::to_string(level);
-            benchmark::RegisterBenchmark(("BM_Build/" + tag).c_str(), build_benchmark, info.key,
+            const std::string tag = key + "/level:" + std::to_string(level);
+            benchmark::RegisterBenchmark(("BM_Build/" + tag).c_str(), build_benchmark, key,
                                          level)
                 ->Unit(benchmark::kMillisecond)
                 ->UseRealTime()
                 ->Iterations(level >= 8 ? 1 : 3);  // a level-9 Embree build takes 30 s
         }
-        for (const BackendInfo& info : backend_registry()) {
+        for (const std::string& key : bench_specs()) {
+            const BackendInfo& info = *find_backend(key);
             if (info.key.rfind("bruteforce", 0) == 0 || level > info.max_level) continue;
             for (RayKind kind : {RayKind::kPrimary, RayKind::kShadow, RayKind::kRandom})
                 for (int threads : thread_counts)
                     benchmark::RegisterBenchmark(
-                        ("BM_Trace/" + info.key + "/level:" + std::to_string(level) +
+                        ("BM_Trace/" + key + "/level:" + std::to_string(level) +
                          "/rays:" + to_string(kind) + "/threads:" + std::to_string(threads))
                             .c_str(),
-                        trace_benchmark, info.key, level, kind, threads)
+                        trace_benchmark, key, level, kind, threads)
                         ->Unit(benchmark::kMillisecond)
                         ->UseRealTime();
         }
@@ -204,6 +224,9 @@ int main(int argc, char** argv) {
     argc = kept;
     sphereflake::bench::register_benchmarks();
     benchmark::Initialize(&argc, argv);
+    // The widest ISA the project's dispatched walks (flake-wide) pick on this CPU.
+    benchmark::AddCustomContext("isa",
+                                std::string(sphereflake::isa_name(sphereflake::best_isa())));
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();

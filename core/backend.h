@@ -37,6 +37,9 @@ struct TraversalCounts {
     std::uint64_t rays = 0;
     std::uint64_t nodes = 0;         ///< node visits, each ray of a packet counted
     std::uint64_t sphere_tests = 0;  ///< ray-sphere tests of leaf and inner spheres
+    std::uint64_t bound_tests = 0;   ///< ray-bound tests (lanes of a wide test each count)
+    std::uint64_t packets = 0;       ///< packets walked (0 for one-ray walks)
+    std::uint64_t packet_nodes = 0;  ///< node visits counted once per packet
 };
 
 class Backend {
@@ -53,6 +56,10 @@ class Backend {
     virtual void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const = 0;
 
     virtual ShadowRule shadow_rule() const { return ShadowRule::kIgnoreOwnSphere; }
+
+    /// The instruction set the project's walk runs with ("sse2", "avx2", "avx512"), or ""
+    /// where the backend does not choose one (Embree picks its own kernels).
+    virtual std::string isa() const { return ""; }
 
     /// The work closest-hit (or any-hit) queries on `rays` take; nullopt where the backend
     /// cannot count it (Embree does not say).

@@ -13,6 +13,7 @@ add_executable(sphereflake_test
     compare_test.cpp
     conformance_test.cpp
     embree_test.cpp
+    flake_wide_test.cpp
     generator_test.cpp
     image_io_test.cpp
     reference_image_test.cpp

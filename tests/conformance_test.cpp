@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "backends/registry.h"
+#include "tests/flake_wide_specs.h"
 #include "tests/random_rays.h"
 #include "tests/test_support.h"
 
@@ -97,6 +98,9 @@ std::vector<ConformanceCase> conformance_cases() {
     for (const char* spec : {"embree-user:path=1", "embree-user:path=4", "embree-user:path=16",
                              "embree-user:path=stream"})
         cases.push_back({spec, 4});
+    // flake-wide's walks at every ISA this machine runs (the default spec covers the widest).
+    for (const std::string& spec : test::flake_wide_specs())
+        for (int level = 1; level <= 5; ++level) cases.push_back({spec, level});
     return cases;
 }
 

@@ -1,0 +1,113 @@
+#pragma once
+// Float lanes of width 4, 8 or 16 as GCC/Clang vector extensions, for the walks compiled once
+// per ISA (isa_variants.cmake). Plain operators give IEEE results lane by lane, the same bits
+// as scalar code; only square root and mask extraction need intrinsics.
+//
+// Include only from a translation unit compiled per ISA: everything here lives in the
+// namespace SPHEREFLAKE_ISA_NS names, so the AVX-512 copy of an inline function can never
+// stand in for the SSE2 one at link time.
+
+#include <cstdint>
+#include <cstring>
+
+#include <immintrin.h>
+
+#ifndef SPHEREFLAKE_ISA_NS
+#error "compile per ISA: SPHEREFLAKE_ISA_NS names the variant (isa_variants.cmake)"
+#endif
+
+namespace sphereflake::SPHEREFLAKE_ISA_NS {
+
+/// The widest lane count the variant being compiled has in one register.
+#if defined(__AVX512F__)
+inline constexpr int kWidth = 16;
+#elif defined(__AVX2__)
+inline constexpr int kWidth = 8;
+#else
+inline constexpr int kWidth = 4;
+#endif
+
+// An alias template would drop the vector attribute (GCC), so the types hang off a struct.
+template <int W>
+struct LaneTypes {
+    typedef float Floats __attribute__((vector_size(W * sizeof(float))));
+    typedef std::int32_t Ints __attribute__((vector_size(W * sizeof(std::int32_t))));
+};
+template <int W>
+using Floats = typename LaneTypes<W>::Floats;
+template <int W>
+using Ints = typename LaneTypes<W>::Ints;
+
+template <int W>
+inline Floats<W> splat(float v) {
+    return Floats<W>{} + v;
+}
+
+/// W floats from `p`, unaligned.
+template <int W>
+inline Floats<W> load(const float* p) {
+    Floats<W> v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+
+/// The first `count` floats from `p` (1 or W, or 9 with 16 lanes), zeros after, reading
+/// nothing past p + count: the last family of an array ends the allocation.
+template <int W>
+inline Floats<W> load_first(const float* p, int count) {
+#if defined(__AVX512F__)
+    if constexpr (W == 16)
+        if (count < W)
+            return reinterpret_cast<Floats<W>>(_mm512_maskz_loadu_ps((1u << count) - 1, p));
+#endif
+    if (count == W) return load<W>(p);
+    Floats<W> v{};
+    for (int l = 0; l < count; ++l) v[l] = p[l];
+    return v;
+}
+
+template <int W>
+inline Floats<W> sqrt_lanes(Floats<W> v) {
+#if defined(__AVX512F__)
+    if constexpr (W == 16)
+        return reinterpret_cast<Floats<W>>(_mm512_maskz_sqrt_ps(0xffff, __m512(v)));
+#endif
+#if defined(__AVX__)
+    if constexpr (W == 8) return reinterpret_cast<Floats<W>>(_mm256_sqrt_ps(__m256(v)));
+#endif
+    if constexpr (W == 4) {
+        return reinterpret_cast<Floats<W>>(_mm_sqrt_ps(__m128(v)));
+    } else {
+        Floats<W> out;  // widths the variant has no register for
+        for (int l = 0; l < W; ++l) out[l] = __builtin_sqrtf(v[l]);
+        return out;
+    }
+}
+
+/// std::copysign lane by lane: the magnitude of `magnitude`, the sign of `sign`.
+template <int W>
+inline Floats<W> copysign_lanes(Floats<W> magnitude, Floats<W> sign) {
+    const Ints<W> m = reinterpret_cast<Ints<W>>(magnitude) & 0x7fffffff;
+    const Ints<W> s = reinterpret_cast<Ints<W>>(sign) & static_cast<std::int32_t>(0x80000000u);
+    return reinterpret_cast<Floats<W>>(m | s);
+}
+
+/// Bit l set where lane l of `m` is true (all ones).
+template <int W>
+inline unsigned mask_bits(Ints<W> m) {
+#if defined(__AVX512DQ__)
+    if constexpr (W == 16) return _mm512_movepi32_mask(__m512i(m));
+#endif
+#if defined(__AVX__)
+    if constexpr (W == 8) return unsigned(_mm256_movemask_ps(__m256(m)));
+#endif
+    if constexpr (W == 4) {
+        return unsigned(_mm_movemask_ps(__m128(m)));
+    } else {
+        unsigned bits = 0;
+        for (int l = 0; l < W; ++l) bits |= (m[l] != 0 ? 1u : 0u) << l;
+        return bits;
+    }
+}
+
+}  // namespace sphereflake::SPHEREFLAKE_ISA_NS

@@ -1,0 +1,116 @@
+#include "backends/flake-wide/flake_wide.h"
+
+#include <stdexcept>
+#include <string_view>
+
+#include "core/flake_bounds.h"
+
+namespace sphereflake {
+namespace {
+
+std::uint64_t family_count(int level) {
+    return level > 1 ? flake_sphere_count(level - 1) : 0;  // one per inner node
+}
+
+wide::WideKernels kernels_for(Isa isa) {
+    switch (isa) {
+        case Isa::kAvx512:
+            return wide::wide_kernels_avx512();
+        case Isa::kAvx2:
+            return wide::wide_kernels_avx2();
+        case Isa::kSse2:
+            break;
+    }
+    return wide::wide_kernels_sse2();
+}
+
+/// The breadth-first index of the node with pre-order id `id` at `depth`: descend from the
+/// root, reading each step's child number off the pre-order offsets.
+std::uint64_t breadth_first_index(const FlakeLayout& layout, std::uint64_t id, int depth) {
+    std::uint64_t bfs = 0, rest = id;
+    for (int d = 1; d <= depth; ++d) {
+        const std::uint64_t step = layout.depth(d).subtree_size;
+        rest -= 1;
+        bfs = 9 * bfs + 1 + rest / step;
+        rest %= step;
+    }
+    return bfs;
+}
+
+}  // namespace
+
+FlakeWide::FlakeWide(const std::string& options) : isa_(best_isa()) {
+    std::string_view rest = options;
+    while (!rest.empty()) {
+        const auto comma = rest.find(',');
+        const std::string_view word = rest.substr(0, comma);
+        rest = comma == std::string_view::npos ? "" : rest.substr(comma + 1);
+        if (word.rfind("isa=", 0) == 0) {
+            isa_ = parse_isa(word.substr(4));
+        } else if (word == "walk=auto") {
+            scene_.rule = wide::WalkRule::kAuto;
+        } else if (word == "walk=single") {
+            scene_.rule = wide::WalkRule::kSingle;
+        } else if (word == "walk=packet") {
+            scene_.rule = wide::WalkRule::kPacket;
+        } else {
+            throw std::invalid_argument("flake-wide: unknown option '" + std::string(word) +
+                                        "'; allowed: isa=sse2|avx2|avx512, "
+                                        "walk=auto|single|packet");
+        }
+    }
+    kernels_ = kernels_for(isa_);
+}
+
+std::uint64_t FlakeWide::estimate_bytes(int level) {
+    return family_count(level) * sizeof(wide::Family);
+}
+
+BuildStats FlakeWide::build_structure(int level) {
+    const FlakeLayout layout(level);
+    wide::WideScene& s = scene_;
+    s.level = level;
+    for (int d = 0; d < level; ++d) {
+        const FlakeDepth& depth = layout.depth(d);
+        const float bound = depth.height > 1 ? padded_float_bound(subtree_extent(depth)) : 0.0f;
+        const auto radius = static_cast<float>(depth.radius);
+        s.depths[static_cast<std::size_t>(d)] =
+            wide::WideDepth{.radius = radius,
+                            .radius_sq = radius * radius,
+                            .bound_sq = bound * bound,
+                            .id_step = static_cast<std::uint32_t>(depth.subtree_size)};
+    }
+    s.family_count = family_count(level);
+    families_.reset(new wide::Family[s.family_count]);  // raw: the generator writes each once
+    wide::Family* families = families_.get();
+    generate_flake(layout, [&](const FlakeNode& n) {
+        const glm::vec3 c(n.center);
+        if (n.depth == 0) {
+            s.root_center = c;
+            return;
+        }
+        const std::uint64_t slot = breadth_first_index(layout, n.index, n.depth) - 1;
+        wide::Family& f = families[slot / 9];
+        const std::size_t lane = slot % 9;
+        f.x[lane] = c.x, f.y[lane] = c.y, f.z[lane] = c.z;
+    });
+    s.families = families;
+    return {0, estimate_bytes(level), s.family_count, layout.sphere_count()};
+}
+
+void FlakeWide::intersect(std::span<const Ray> rays, std::span<Hit> hits) const {
+    kernels_.intersect(scene_, rays, hits);
+}
+
+void FlakeWide::occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const {
+    kernels_.occluded(scene_, rays, blocked);
+}
+
+std::optional<TraversalCounts> FlakeWide::count_traversal(std::span<const Ray> rays,
+                                                          bool any_hit) const {
+    TraversalCounts counts;
+    kernels_.count(scene_, rays, any_hit, counts);
+    return counts;
+}
+
+}  // namespace sphereflake

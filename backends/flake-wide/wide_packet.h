@@ -1,0 +1,150 @@
+#pragma once
+// A packet of kWidth rays (16 with AVX-512, 8 with AVX2, 4 with SSE2) through the wide flake:
+// one ray per lane, the 9 children of a family taken one after the other, so coherent rays
+// share every family load and each lane does exactly the single walk's tests. A pushed child
+// keeps the entry distance of every ray that met its bound; when it is popped, rays whose
+// closest hit is already nearer drop out. Per-ISA code.
+
+#include <cstdint>
+
+#include "backends/flake-wide/wide_single.h"
+
+namespace sphereflake::wide::SPHEREFLAKE_ISA_NS {
+
+template <int W>
+struct UIntTypes {
+    typedef std::uint32_t UInts __attribute__((vector_size(W * sizeof(std::uint32_t))));
+};
+template <int W>
+using UInts = typename UIntTypes<W>::UInts;
+
+/// A subtree still to visit by some rays of the packet.
+template <int W>
+struct PacketEntry {
+    Floats<W> entry;  ///< each ray's entry into the node's bound (meaningful where in `rays`)
+    unsigned rays;    ///< the rays that met the bound
+    float key;        ///< the first such ray's entry: the packet's visiting order
+    std::uint32_t family, id;
+    std::int32_t depth;
+};
+
+/// The answers of one packet, lane by lane.
+template <int W>
+struct PacketFound {
+    Floats<W> t;
+    UInts<W> id;     ///< kNoSphere: miss
+    UInts<W> slot;   ///< 9 * family + lane of the sphere's centre; kNoSphere: the root
+    UInts<W> depth;  ///< the sphere's depth
+};
+
+/// The centre of lane l's sphere.
+template <int W>
+inline glm::vec3 packet_center(const WideScene& s, const PacketFound<W>& f, int l) {
+    if (f.slot[l] == kNoSphere) return s.root_center;
+    const Family& fam = s.families[f.slot[l] / 9];
+    const std::uint32_t j = f.slot[l] % 9;
+    return {fam.x[j], fam.y[j], fam.z[j]};
+}
+
+template <bool AnyHit, bool Count, int W = kWidth>
+PacketFound<W> walk_packet(const WideScene& s, const FloatRay* rays, int n,
+                           TraversalCounts* counts) {
+    PacketFound<W> found{splat<W>(0.0f), UInts<W>{} + kNoSphere, UInts<W>{} + kNoSphere,
+                         UInts<W>{}};
+    // Lanes without a ray, or whose ray misses the root's bound, walk nothing.
+    Floats<W> ox{}, oy{}, oz{}, dx{}, dy{}, dz{}, tnear = splat<W>(INFINITY),
+                                                  closest = splat<W>(-INFINITY);
+    UInts<W> ignore = UInts<W>{} + kNoSphere;
+    unsigned live = 0;
+    for (int l = 0; l < n; ++l) {
+        const FloatRay& r = rays[l];
+        if (!r.traceable) continue;
+        float c = r.tfar;
+        Found root;
+        const bool inside = test_root<AnyHit>(s, r, c, root);
+        if (root.id != kNoSphere) found.t[l] = root.t, found.id[l] = 0;
+        if (!inside) continue;
+        ox[l] = r.origin.x, oy[l] = r.origin.y, oz[l] = r.origin.z;
+        dx[l] = r.direction.x, dy[l] = r.direction.y, dz[l] = r.direction.z;
+        tnear[l] = r.tnear, closest[l] = c, ignore[l] = r.ignore_sphere;
+        live |= 1u << l;
+    }
+    if constexpr (Count) ++counts->packets;
+    if (!live) return found;
+
+    PacketEntry<W> stack[kStackSize];
+    int top = 0;
+    stack[top++] = PacketEntry<W>{tnear, live, 0.0f, 0, 0, 0};
+    while (top > 0) {
+        const PacketEntry<W>& e = stack[--top];
+        const unsigned active = e.rays & live & mask_bits<W>(e.entry <= closest);
+        if (!active) continue;
+        const std::uint32_t family = e.family, owner = e.id;
+        const int depth = e.depth + 1;  // the children's depth
+        const Family& fam = s.families[family];
+        const WideDepth& child = s.depths[static_cast<std::size_t>(depth)];
+        const bool inner = depth + 1 < s.level;
+        if constexpr (Count) {
+            const auto rays_here = static_cast<unsigned>(__builtin_popcount(active));
+            ++counts->packet_nodes;
+            counts->nodes += rays_here;
+            counts->sphere_tests += 9 * rays_here;
+            if (inner) counts->bound_tests += 9 * rays_here;
+        }
+        const Ints<W> on = [&] {
+            Ints<W> m{};
+            for (int l = 0; l < W; ++l) m[l] = (active >> l & 1) ? -1 : 0;
+            return m;
+        }();
+        const Floats<W> radius_sq = splat<W>(child.radius_sq),
+                        bound_sq = splat<W>(child.bound_sq);
+        const int base = top;
+        for (std::uint32_t j = 0; j < 9; ++j) {
+            const LaneProjection<W> p =
+                project_lanes<W>(ox, oy, oz, dx, dy, dz, splat<W>(fam.x[j]), splat<W>(fam.y[j]),
+                                 splat<W>(fam.z[j]));
+            const std::uint32_t id = owner + 1 + j * child.id_step;
+            const Ints<W> within = on & (radius_sq - p.miss_sq >= splat<W>(0.0f));
+            if (mask_bits<W>(within)) {
+                const Floats<W> t = sphere_t_lanes<W>(p, radius_sq, tnear);
+                const UInts<W> ids = UInts<W>{} + id;
+                // better(): nearer, or as near with a lower id; never the ignored sphere.
+                const Ints<W> accept =
+                    within & (t > tnear) & (ids != ignore) &
+                    ((t < closest) |
+                     ((t == closest) & (found.id != kNoSphere) & (ids < found.id)));
+                if (const unsigned bits = mask_bits<W>(accept)) {
+                    found.t = accept ? t : found.t;
+                    found.id = accept ? ids : found.id;
+                    found.slot = accept ? UInts<W>{} + (9 * family + j) : found.slot;
+                    found.depth = accept ? UInts<W>{} + std::uint32_t(depth) : found.depth;
+                    if constexpr (AnyHit) {
+                        live &= ~bits;
+                        if (!live) return found;
+                        closest = accept ? splat<W>(-INFINITY) : closest;
+                    } else {
+                        closest = accept ? t : closest;
+                    }
+                }
+            }
+            if (!inner) continue;
+            const LaneSpan<W> span = ball_span_lanes<W>(p, bound_sq);
+            const unsigned meets =
+                mask_bits<W>(on & (span.entry <= closest) & (span.exit > tnear)) & live;
+            if (!meets) continue;
+            PacketEntry<W> child_entry{
+                span.entry,         meets, span.entry[__builtin_ctz(meets)],
+                9 * family + 1 + j, id,    depth};
+            // Farthest first below, nearest on top.
+            int i = top++;
+            while (i > base && stack[i - 1].key < child_entry.key) {
+                stack[i] = stack[i - 1];
+                --i;
+            }
+            stack[i] = child_entry;
+        }
+    }
+    return found;
+}
+
+}  // namespace sphereflake::wide::SPHEREFLAKE_ISA_NS

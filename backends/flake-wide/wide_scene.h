@@ -1,0 +1,56 @@
+#pragma once
+// The wide flake layout's data, shared by the backend (which builds it) and the walks
+// compiled once per ISA (which only read it). Plain data, so every variant sees one layout.
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include <glm/vec3.hpp>
+
+#include "core/backend.h"
+#include "core/flake.h"
+
+namespace sphereflake::wide {
+
+/// The 9 children of one inner node, structure of arrays: 108 bytes, 12 a sphere. Families
+/// are stored breadth first: the family of the inner node with breadth-first index k is
+/// families[k], its child j has breadth-first index 9k + 1 + j, so its own family (if it has
+/// one) is families[9k + 1 + j] and nothing else about the tree needs storing.
+struct Family {
+    float x[9], y[9], z[9];
+};
+static_assert(sizeof(Family) == 108);
+
+/// What every sphere of one depth shares.
+struct WideDepth {
+    float radius;           ///< sphere radius, rounded to nearest
+    float radius_sq;        ///< radius * radius, as the sphere test computes it
+    float bound_sq;         ///< squared padded subtree bound; 0 for leaves
+    std::uint32_t id_step;  ///< subtree size: pre-order ids of siblings differ by this
+};
+
+/// How a batch is walked: one ray at a time, packets of rays, or chosen per batch.
+enum class WalkRule { kAuto, kSingle, kPacket };
+
+struct WideScene {
+    const Family* families = nullptr;
+    std::uint64_t family_count = 0;
+    int level = 0;
+    glm::vec3 root_center{0.0f};
+    std::array<WideDepth, kMaxFlakeLevel> depths{};
+    WalkRule rule = WalkRule::kAuto;
+};
+
+/// The walks of one ISA variant.
+struct WideKernels {
+    void (*intersect)(const WideScene&, std::span<const Ray>, std::span<Hit>);
+    void (*occluded)(const WideScene&, std::span<const Ray>, std::span<std::uint8_t>);
+    void (*count)(const WideScene&, std::span<const Ray>, bool any_hit, TraversalCounts&);
+};
+
+WideKernels wide_kernels_sse2();
+WideKernels wide_kernels_avx2();
+WideKernels wide_kernels_avx512();
+
+}  // namespace sphereflake::wide

@@ -1,0 +1,150 @@
+#pragma once
+// One ray through the wide flake: a family's 9 spheres and 9 bounds in one pass of lanes
+// (16 lanes: one register; 8: two; 4: three), hit children pushed nearest entry last so they
+// pop first, entries popped beyond the current closest hit dropped. Per-ISA code.
+
+#include <algorithm>
+#include <cstdint>
+
+#include "backends/common/sphere_lanes.h"
+#include "backends/flake-wide/wide_scene.h"
+#include "core/float_ray.h"
+#include "core/sphere_test.h"
+
+namespace sphereflake::wide::SPHEREFLAKE_ISA_NS {
+
+using namespace sphereflake::SPHEREFLAKE_ISA_NS;
+
+/// A walk's answer for one ray: the sphere, its float t, where its centre is stored.
+struct Found {
+    float t = 0;
+    std::uint32_t id = kNoSphere;
+    std::uint32_t family = 0;
+    int lane = -1;  ///< -1: the root
+    int depth = 0;
+};
+
+/// A subtree still to visit: the family of a node, with the node's pre-order id and depth.
+struct StackEntry {
+    float entry;  ///< where the ray enters the node's bound
+    std::uint32_t family;
+    std::uint32_t id;
+    std::int32_t depth;
+};
+
+/// Deep enough for 9 pending children at every depth of the deepest flake.
+inline constexpr int kStackSize = 9 * kMaxFlakeLevel + 1;
+
+/// The centre of the sphere a walk found.
+inline glm::vec3 found_center(const WideScene& s, const Found& f) {
+    if (f.lane < 0) return s.root_center;
+    const Family& fam = s.families[f.family];
+    return {fam.x[f.lane], fam.y[f.lane], fam.z[f.lane]};
+}
+
+/// Pushes `e` into the pending part [base, top) kept sorted farthest first.
+inline void push_sorted(StackEntry* stack, int base, int& top, const StackEntry& e) {
+    int i = top++;
+    while (i > base && stack[i - 1].entry < e.entry) {
+        stack[i] = stack[i - 1];
+        --i;
+    }
+    stack[i] = e;
+}
+
+/// Accepts a hit when it is nearer, or as near with a lower id (the order backends promise);
+/// t == tfar before any hit is outside the segment.
+inline bool better(float t, std::uint32_t id, float closest, const Found& found) {
+    return t < closest || (t == closest && found.id != kNoSphere && id < found.id);
+}
+
+/// The root sphere and bound, scalar; false when the ray misses the whole flake (or an
+/// any-hit query is already answered).
+template <bool AnyHit>
+inline bool test_root(const WideScene& s, const FloatRay& r, float& closest, Found& found) {
+    const SphereProjection p = project_center(r.origin, r.direction, s.root_center);
+    if (r.ignore_sphere != 0) {
+        const float t = sphere_hit(p, s.depths[0].radius, r.tnear, closest);
+        if (t < closest) {
+            closest = t;
+            found = Found{t, 0, 0, -1, 0};
+            if constexpr (AnyHit) return false;
+        }
+    }
+    return s.level > 1 && segment_meets_ball(p, s.depths[0].bound_sq, r.tnear, closest);
+}
+
+template <bool AnyHit, bool Count>
+Found walk_single(const WideScene& s, const FloatRay& r, TraversalCounts* counts) {
+    constexpr int W = kWidth;
+    constexpr int kChunks = (9 + W - 1) / W;
+    Found found;
+    if (!r.traceable) return found;
+    float closest = r.tfar;
+    if (!test_root<AnyHit>(s, r, closest, found)) return found;
+
+    const Floats<W> ox = splat<W>(r.origin.x), oy = splat<W>(r.origin.y),
+                    oz = splat<W>(r.origin.z), dx = splat<W>(r.direction.x),
+                    dy = splat<W>(r.direction.y), dz = splat<W>(r.direction.z),
+                    tnear = splat<W>(r.tnear);
+    StackEntry stack[kStackSize];
+    int top = 0;
+    stack[top++] = StackEntry{r.tnear, 0, 0, 0};
+    while (top > 0) {
+        const StackEntry e = stack[--top];
+        if (e.entry > closest) continue;  // as near as the hit: a lower id may still tie
+        const Family& fam = s.families[e.family];
+        const WideDepth& child = s.depths[static_cast<std::size_t>(e.depth) + 1];
+        const bool inner = e.depth + 2 < s.level;
+        if constexpr (Count) {
+            ++counts->nodes;
+            counts->sphere_tests += 9;
+            if (inner) counts->bound_tests += 9;
+        }
+        const Floats<W> radius_sq = splat<W>(child.radius_sq);
+        LaneProjection<W> proj[kChunks];
+        for (int c = 0; c < kChunks; ++c) {
+            const int lanes = std::min(W, 9 - c * W);
+            proj[c] = project_lanes<W>(
+                ox, oy, oz, dx, dy, dz, load_first<W>(fam.x + c * W, lanes),
+                load_first<W>(fam.y + c * W, lanes), load_first<W>(fam.z + c * W, lanes));
+            const unsigned valid = (1u << lanes) - 1;
+            unsigned candidates =
+                mask_bits<W>(radius_sq - proj[c].miss_sq >= splat<W>(0.0f)) & valid;
+            if (!candidates) continue;
+            const Floats<W> t = sphere_t_lanes<W>(proj[c], radius_sq, tnear);
+            candidates &= mask_bits<W>((t > tnear) & (t <= splat<W>(closest)));
+            while (candidates) {
+                const int l = __builtin_ctz(candidates);
+                candidates &= candidates - 1;
+                const int j = c * W + l;
+                const std::uint32_t id =
+                    e.id + 1 + static_cast<std::uint32_t>(j) * child.id_step;
+                if (id == r.ignore_sphere || !better(t[l], id, closest, found)) continue;
+                closest = t[l];
+                found = Found{t[l], id, e.family, j, e.depth + 1};
+                if constexpr (AnyHit) return found;
+            }
+        }
+        if (!inner) continue;
+        const Floats<W> bound_sq = splat<W>(child.bound_sq);
+        const int base = top;
+        for (int c = 0; c < kChunks; ++c) {
+            const unsigned valid = c * W + W <= 9 ? (1u << W) - 1 : (1u << (9 - c * W)) - 1;
+            const LaneSpan<W> span = ball_span_lanes<W>(proj[c], bound_sq);
+            unsigned meets =
+                mask_bits<W>((span.entry <= splat<W>(closest)) & (span.exit > tnear)) & valid;
+            while (meets) {
+                const int l = __builtin_ctz(meets);
+                meets &= meets - 1;
+                const auto j = static_cast<std::uint32_t>(c * W + l);
+                push_sorted(stack, base, top,
+                            StackEntry{span.entry[l], 9 * e.family + 1 + j,
+                                       e.id + 1 + j * child.id_step, e.depth + 1});
+            }
+        }
+    }
+    return found;
+}
+
+}  // namespace sphereflake::wide::SPHEREFLAKE_ISA_NS

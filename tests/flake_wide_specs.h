@@ -1,0 +1,22 @@
+#pragma once
+// flake-wide specs that force each ISA this machine runs and each walk, so the exactness tests
+// cover every variant built into the binary, not only the one dispatch picks.
+
+#include <string>
+#include <vector>
+
+#include "backends/common/isa.h"
+
+namespace sphereflake::test {
+
+inline std::vector<std::string> flake_wide_specs() {
+    std::vector<std::string> specs;
+    for (Isa isa : {Isa::kSse2, Isa::kAvx2, Isa::kAvx512}) {
+        if (!cpu_supports(isa)) continue;
+        for (const char* walk : {"single", "packet"})
+            specs.push_back("flake-wide:isa=" + std::string(isa_name(isa)) + ",walk=" + walk);
+    }
+    return specs;
+}
+
+}  // namespace sphereflake::test

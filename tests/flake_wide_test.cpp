@@ -1,0 +1,84 @@
+// flake-wide: the same pictures as skiparray at every ISA and walk, its options, its size and
+// its counters. (Seeded-ray exactness against the oracle is in conformance_test.cpp.)
+
+#include <gtest/gtest.h>
+
+#include "backends/common/isa.h"
+#include "backends/registry.h"
+#include "core/flake.h"
+#include "tests/flake_wide_specs.h"
+#include "tests/test_support.h"
+
+namespace sphereflake {
+namespace {
+
+// Primary rays go to the packet walk under walk=auto, so both walks meet coherent rays here.
+TEST(FlakeWide, EveryIsaAndWalkRendersSkipArraysPicture) {
+    for (int level = 1; level <= 8; ++level) {
+        const View view{level <= 6 ? 160 : 96, level <= 6 ? 120 : 96, level == 8 ? 1 : 4};
+        const Image want = test::render_with("skiparray", level, view);
+        std::vector<std::string> specs = test::flake_wide_specs();
+        specs.push_back("flake-wide");
+        for (const std::string& spec : specs) {
+            const Image got = test::render_with(spec, level, view);
+            for (std::size_t i = 0; i < want.mean.size(); ++i)
+                ASSERT_EQ(want.mean[i], got.mean[i])
+                    << spec << " level " << level << " pixel " << i;
+        }
+    }
+}
+
+TEST(FlakeWide, OptionsAreChecked) {
+    EXPECT_EQ(check_backend_spec("flake-wide:isa=sse2,walk=single"), "");
+    EXPECT_NE(check_backend_spec("flake-wide:isa=neon").find("allowed: sse2, avx2, avx512"),
+              std::string::npos);
+    EXPECT_NE(check_backend_spec("flake-wide:walk=zigzag").find("walk=auto|single|packet"),
+              std::string::npos);
+    for (Isa isa : {Isa::kAvx2, Isa::kAvx512}) {
+        const std::string spec = "flake-wide:isa=" + std::string(isa_name(isa));
+        if (cpu_supports(isa))
+            EXPECT_EQ(check_backend_spec(spec), "");
+        else
+            EXPECT_NE(check_backend_spec(spec).find("this CPU lacks it"), std::string::npos);
+    }
+}
+
+TEST(FlakeWide, ReportsTheIsaItRuns) {
+    EXPECT_EQ(create_backend("flake-wide")->isa(), isa_name(best_isa()));
+    EXPECT_EQ(create_backend("flake-wide:isa=sse2")->isa(), "sse2");
+}
+
+TEST(FlakeWide, TwelveBytesASphere) {
+    for (int level = 4; level <= 9; ++level) {
+        const auto& info = *find_backend("flake-wide");
+        EXPECT_LE(double(info.estimate_bytes(level)) / double(flake_sphere_count(level)), 12.0)
+            << "level " << level;
+    }
+    const auto backend = test::build_backend("flake-wide", 4);
+    EXPECT_EQ(backend->stats().memory_bytes, find_backend("flake-wide")->estimate_bytes(4));
+    EXPECT_EQ(backend->stats().node_count, flake_sphere_count(3));  // one family per inner node
+}
+
+// A ray down the axis towards the root meets it first: one family opened for the children it
+// passes, whatever the walk; packets count their families once per packet as well.
+TEST(FlakeWide, CountsFamiliesAndTests) {
+    std::vector<Ray> rays(64, Ray{glm::dvec3(0, 0, -4.5), glm::dvec3(0, 0, 1)});
+    for (const std::string& spec : test::flake_wide_specs()) {
+        const auto backend = test::build_backend(spec, 4);
+        const auto counts = backend->count_traversal(rays, false);
+        ASSERT_TRUE(counts) << spec;
+        EXPECT_EQ(counts->rays, rays.size()) << spec;
+        EXPECT_GE(counts->nodes, rays.size()) << spec;
+        EXPECT_EQ(counts->sphere_tests, 9 * counts->nodes) << spec;
+        EXPECT_GT(counts->bound_tests, 0u) << spec;
+        if (spec.find("packet") != std::string::npos) {
+            EXPECT_GT(counts->packets, 0u) << spec;
+            EXPECT_LE(counts->packet_nodes, counts->nodes) << spec;
+        } else {
+            EXPECT_EQ(counts->packets, 0u) << spec;
+        }
+    }
+}
+
+}  // namespace
+}  // namespace sphereflake
