@@ -166,6 +166,8 @@ std::vector<std::string> bench_specs() {
     for (const BackendInfo& info : backend_registry()) specs.push_back(info.key);
     specs.push_back("flake-wide:walk=single");
     specs.push_back("flake-wide:walk=packet");
+    specs.push_back("flake-wide:walk=single,flight=1");
+    specs.push_back("flake-wide:walk=single,flight=2");
     for (Isa isa : {Isa::kAvx2, Isa::kSse2})
         if (isa != best_isa() && cpu_supports(isa))
             specs.push_back("flake-wide:isa=" + std::string(isa_name(isa)));

@@ -59,9 +59,10 @@ std::uint64_t peak_rss_bytes() {
 }
 
 nlohmann::ordered_json stats_json(const RenderOptions& o, int threads, const BuildStats& build,
-                                  const RenderStats& render) {
+                                  const RenderStats& render, const std::string& isa) {
     return {
         {"backend", o.backend},
+        {"isa", isa},
         {"level", o.level},
         {"spheres", build.sphere_count},
         {"width", o.view.width},
@@ -83,9 +84,10 @@ nlohmann::ordered_json stats_json(const RenderOptions& o, int threads, const Bui
 }
 
 void print_summary(const RenderOptions& o, int threads, const BuildStats& build,
-                   const RenderStats& render) {
-    std::printf("sphereflake render: level %d, %dx%d, %d spp, backend %s, %d threads\n",
-                o.level, o.view.width, o.view.height, o.view.spp, o.backend.c_str(), threads);
+                   const RenderStats& render, const std::string& isa) {
+    std::printf("sphereflake render: level %d, %dx%d, %d spp, backend %s%s%s, %d threads\n",
+                o.level, o.view.width, o.view.height, o.view.spp, o.backend.c_str(),
+                isa.empty() ? "" : " isa ", isa.c_str(), threads);
     std::printf("  spheres     %s\n", format_count(build.sphere_count).c_str());
     std::printf("  memory      %s (%.1f bytes/sphere)\n",
                 format_bytes(build.memory_bytes).c_str(),
@@ -129,11 +131,12 @@ int run_render(RenderOptions& o) {
         if (!o.stats_path.empty())
             replace_file_with_text(
                 o.stats_path,
-                stats_json(o, threads, backend->stats(), result.stats).dump(2) + "\n");
+                stats_json(o, threads, backend->stats(), result.stats, backend->isa()).dump(2) +
+                    "\n");
     } catch (const std::exception& e) {
         throw RuntimeFailure(e.what());
     }
-    if (!o.quiet) print_summary(o, threads, backend->stats(), result.stats);
+    if (!o.quiet) print_summary(o, threads, backend->stats(), result.stats, backend->isa());
     return kExitOk;
 }
 

@@ -26,7 +26,8 @@ struct Found {
 
 /// A subtree still to visit: the family of a node, with the node's pre-order id and depth.
 struct StackEntry {
-    float entry;  ///< where the ray enters the node's bound
+    float along;  ///< b of the node's centre: the visiting order (siblings share a radius)
+    float disc;   ///< bound_sq - miss_sq: with `along`, where the ray enters the bound
     std::uint32_t family;
     std::uint32_t id;
     std::int32_t depth;
@@ -45,7 +46,7 @@ inline glm::vec3 found_center(const WideScene& s, const Found& f) {
 /// Pushes `e` into the pending part [base, top) kept sorted farthest first.
 inline void push_sorted(StackEntry* stack, int base, int& top, const StackEntry& e) {
     int i = top++;
-    while (i > base && stack[i - 1].entry < e.entry) {
+    while (i > base && stack[i - 1].along < e.along) {
         stack[i] = stack[i - 1];
         --i;
     }
@@ -74,25 +75,44 @@ inline bool test_root(const WideScene& s, const FloatRay& r, float& closest, Fou
     return s.level > 1 && segment_meets_ball(p, s.depths[0].bound_sq, r.tnear, closest);
 }
 
+/// One ray's walk, a family at a time, so that several rays can be kept in flight: a lone
+/// ray's walk is one chain of dependent loads and tests, and the core overlaps the chains of
+/// rays stepped in turn.
 template <bool AnyHit, bool Count>
-Found walk_single(const WideScene& s, const FloatRay& r, TraversalCounts* counts) {
-    constexpr int W = kWidth;
-    constexpr int kChunks = (9 + W - 1) / W;
-    Found found;
-    if (!r.traceable) return found;
-    float closest = r.tfar;
-    if (!test_root<AnyHit>(s, r, closest, found)) return found;
+struct SingleWalker {
+    static constexpr int W = kWidth;
+    static constexpr int kChunks = (9 + W - 1) / W;
 
-    const Floats<W> ox = splat<W>(r.origin.x), oy = splat<W>(r.origin.y),
-                    oz = splat<W>(r.origin.z), dx = splat<W>(r.direction.x),
-                    dy = splat<W>(r.direction.y), dz = splat<W>(r.direction.z),
-                    tnear = splat<W>(r.tnear);
-    StackEntry stack[kStackSize];
+    FloatRay r;
+    float closest;
+    Found found;
     int top = 0;
-    stack[top++] = StackEntry{r.tnear, 0, 0, 0};
-    while (top > 0) {
+    StackEntry stack[kStackSize];
+
+    /// Tests the root; afterwards done() tells whether any family is left to visit.
+    void start(const WideScene& s, const FloatRay& ray) {
+        r = ray;
+        found = Found{};
+        top = 0;
+        if (!r.traceable) return;
+        closest = r.tfar;
+        if (test_root<AnyHit>(s, r, closest, found))
+            stack[top++] = StackEntry{r.tnear, INFINITY, 0, 0, 0};
+    }
+
+    bool done() const { return top == 0; }
+
+    /// Pops one pending family and visits it.
+    [[gnu::always_inline]] inline void step(const WideScene& s, TraversalCounts* counts) {
         const StackEntry e = stack[--top];
-        if (e.entry > closest) continue;  // as near as the hit: a lower id may still tie
+        // Entered beyond the closest hit: b - sqrt(disc) > closest, without the root. As near
+        // as the hit is kept: a lower id may still tie.
+        const float to_far = e.along - closest;
+        if (to_far > 0 && to_far * to_far > e.disc) return;
+        const Floats<W> ox = splat<W>(r.origin.x), oy = splat<W>(r.origin.y),
+                        oz = splat<W>(r.origin.z), dx = splat<W>(r.direction.x),
+                        dy = splat<W>(r.direction.y), dz = splat<W>(r.direction.z),
+                        tnear = splat<W>(r.tnear);
         const Family& fam = s.families[e.family];
         const WideDepth& child = s.depths[static_cast<std::size_t>(e.depth) + 1];
         const bool inner = e.depth + 2 < s.level;
@@ -123,28 +143,87 @@ Found walk_single(const WideScene& s, const FloatRay& r, TraversalCounts* counts
                 if (id == r.ignore_sphere || !better(t[l], id, closest, found)) continue;
                 closest = t[l];
                 found = Found{t[l], id, e.family, j, e.depth + 1};
-                if constexpr (AnyHit) return found;
+                if constexpr (AnyHit) {
+                    top = 0;
+                    return;
+                }
             }
         }
-        if (!inner) continue;
+        if (!inner) return;
         const Floats<W> bound_sq = splat<W>(child.bound_sq);
         const int base = top;
         for (int c = 0; c < kChunks; ++c) {
-            const unsigned valid = c * W + W <= 9 ? (1u << W) - 1 : (1u << (9 - c * W)) - 1;
-            const LaneSpan<W> span = ball_span_lanes<W>(proj[c], bound_sq);
-            unsigned meets =
-                mask_bits<W>((span.entry <= splat<W>(closest)) & (span.exit > tnear)) & valid;
+            const int lanes = std::min(W, 9 - c * W);
+            const unsigned valid = (1u << lanes) - 1;
+            const Floats<W> disc = bound_sq - proj[c].miss_sq;
+            unsigned meets = mask_bits<W>(segment_meets_ball_lanes<W>(proj[c], disc, tnear,
+                                                                      splat<W>(closest))) &
+                             valid;
             while (meets) {
                 const int l = __builtin_ctz(meets);
                 meets &= meets - 1;
                 const auto j = static_cast<std::uint32_t>(c * W + l);
+                const std::uint32_t family = 9 * e.family + 1 + j;
+                __builtin_prefetch(&s.families[family]);
                 push_sorted(stack, base, top,
-                            StackEntry{span.entry[l], 9 * e.family + 1 + j,
+                            StackEntry{proj[c].along[l], disc[l], family,
                                        e.id + 1 + j * child.id_step, e.depth + 1});
             }
         }
     }
-    return found;
+};
+
+/// One ray, start to end.
+template <bool AnyHit, bool Count>
+Found walk_single(const WideScene& s, const FloatRay& r, TraversalCounts* counts) {
+    SingleWalker<AnyHit, Count> w;
+    w.start(s, r);
+    while (!w.done()) w.step(s, counts);
+    return w.found;
+}
+
+/// Rays first to first + n, kInFlight at a time stepped in turn; calls done(k, found) as each
+/// one finishes.
+template <bool AnyHit, bool Count, int kInFlight, typename Done>
+void walk_interleaved(const WideScene& s, const FloatRay* rays, int n, TraversalCounts* counts,
+                      Done&& done) {
+    SingleWalker<AnyHit, Count> w[kInFlight];
+    int ray_of[kInFlight];
+    int next = 0, running = 0;
+    for (int i = 0; i < kInFlight; ++i) {
+        ray_of[i] = -1;
+        // Rays that touch no family finish at once.
+        while (next < n) {
+            w[i].start(s, rays[next]);
+            if (!w[i].done()) {
+                ray_of[i] = next++;
+                ++running;
+                break;
+            }
+            done(next, w[i].found);
+            ++next;
+        }
+    }
+    while (running > 0) {
+        for (int i = 0; i < kInFlight; ++i) {
+            if (ray_of[i] < 0) continue;
+            w[i].step(s, counts);
+            if (!w[i].done()) continue;
+            done(ray_of[i], w[i].found);
+            ray_of[i] = -1;
+            --running;
+            while (next < n) {
+                w[i].start(s, rays[next]);
+                if (!w[i].done()) {
+                    ray_of[i] = next++;
+                    ++running;
+                    break;
+                }
+                done(next, w[i].found);
+                ++next;
+            }
+        }
+    }
 }
 
 }  // namespace sphereflake::wide::SPHEREFLAKE_ISA_NS

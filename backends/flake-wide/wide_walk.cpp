@@ -41,10 +41,20 @@ void trace_groups(const WideScene& s, std::span<const Ray> rays, Result&& result
                        s.depths[f.depth[l]].radius);
             }
         } else {
-            for (int l = 0; l < n; ++l) {
-                const Found f = walk_single<AnyHit, Count>(s, frays[l], counts);
+            const auto done = [&](int l, const Found& f) {
                 result(k0 + l, frays[l], f.t, f.id, found_center(s, f),
                        s.depths[static_cast<std::size_t>(f.depth)].radius);
+            };
+            switch (s.in_flight) {
+                case 1:
+                    walk_interleaved<AnyHit, Count, 1>(s, frays, n, counts, done);
+                    break;
+                case 2:
+                    walk_interleaved<AnyHit, Count, 2>(s, frays, n, counts, done);
+                    break;
+                default:
+                    walk_interleaved<AnyHit, Count, 4>(s, frays, n, counts, done);
+                    break;
             }
         }
     }

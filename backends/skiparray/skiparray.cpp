@@ -128,6 +128,16 @@ void SkipArray::occluded(std::span<const Ray> rays, std::span<std::uint8_t> bloc
     });
 }
 
+std::string SkipArray::isa() const {
+#if defined(__AVX512F__)
+    return "avx512";
+#elif defined(__AVX2__)
+    return "avx2";
+#else
+    return "sse2";
+#endif
+}
+
 std::optional<TraversalCounts> SkipArray::count_traversal(std::span<const Ray> rays,
                                                           bool any_hit) const {
     TraversalCounts counts;

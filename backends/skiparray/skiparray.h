@@ -39,6 +39,8 @@ class SkipArray final : public Backend {
     void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const override;
     std::optional<TraversalCounts> count_traversal(std::span<const Ray> rays,
                                                    bool any_hit) const override;
+    /// The ISA this walk was compiled for (not dispatched: the build's own flags).
+    std::string isa() const override;
 
   private:
     BuildStats build_structure(int level) override;
