@@ -49,14 +49,10 @@ std::pair<std::string_view, std::string> split_spec(std::string_view spec) {
 
 std::span<const BackendInfo> backend_registry() {
     static const std::vector<BackendInfo> registry = {
-        entry<SkipArray>("skiparray",
-                         "stackless skip-array walk in float: 16-byte nodes, tight per-depth "
-                         "bounds, robust sphere test (default)",
-                         kMaxFlakeLevel, "bruteforce"),
         BackendInfo{
             "flake-wide",
             "the flake's 9-ary tree, 9 children a family in SIMD lanes (12 bytes/sphere), "
-            "nearest first; isa=" +
+            "nearest first (default); isa=" +
                 std::string(isa_name(best_isa())) + " (this CPU: " + supported_isa_names() +
                 "), walk=auto|single|packet",
             kMaxFlakeLevel, &FlakeWide::estimate_bytes,
@@ -64,6 +60,10 @@ std::span<const BackendInfo> backend_registry() {
                 return std::make_unique<FlakeWide>(options);
             },
             "bruteforce"},
+        entry<SkipArray>("skiparray",
+                         "stackless skip-array walk in float: 16-byte nodes, tight per-depth "
+                         "bounds, robust sphere test",
+                         kMaxFlakeLevel, "bruteforce"),
         entry<SkipArray2005>("skiparray-2005",
                              "the 2005 program's 72-byte double skip array, bit-exact with "
                              "its pictures",

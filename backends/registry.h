@@ -26,6 +26,7 @@ std::string check_backend_spec(std::string_view spec);
 /// "a, b, c": the known keys, for error messages.
 std::string backend_keys();
 
-inline constexpr std::string_view kDefaultBackend = "skiparray";
+/// The fastest layout bit-identical to the oracle (docs/layouts.md).
+inline constexpr std::string_view kDefaultBackend = "flake-wide";
 
 }  // namespace sphereflake

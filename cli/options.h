@@ -6,6 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "backends/registry.h"
 #include "core/camera.h"
 #include "core/image_compare.h"
 
@@ -17,7 +18,7 @@ struct RenderOptions {
     int level = 6;
     std::string size = "1024";
     View view;
-    std::string backend = "skiparray";
+    std::string backend = std::string(kDefaultBackend);
     int threads = 0;  ///< 0: all cores
     std::string output = "flake.png";
     std::string stats_path;

@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "backends/common/isa.h"
+#include "backends/registry.h"
 #include "tests/cli_runner.h"
 #include "tests/test_support.h"
 
@@ -106,7 +108,8 @@ TEST_F(CliTest, RenderWritesImageSummaryAndStats) {
           "render_seconds", "primary_rays", "shadow_rays", "rays", "mrays_per_second",
           "memory_bytes", "bytes_per_sphere"})
         EXPECT_TRUE(stats.contains(field)) << field;
-    EXPECT_EQ(stats["backend"], "skiparray");
+    EXPECT_EQ(stats["backend"], kDefaultBackend);
+    EXPECT_EQ(stats["isa"], isa_name(best_isa()));
     EXPECT_EQ(stats["spheres"], 91);
     EXPECT_EQ(stats["width"], 48);
     EXPECT_EQ(stats["height"], 32);
@@ -116,7 +119,8 @@ TEST_F(CliTest, RenderWritesImageSummaryAndStats) {
     EXPECT_EQ(
         stats["rays"].get<std::uint64_t>(),
         stats["primary_rays"].get<std::uint64_t>() + stats["shadow_rays"].get<std::uint64_t>());
-    EXPECT_EQ(stats["bytes_per_sphere"], 16.0);
+    // The default flake-wide at level 3: 10 families of 108 bytes for 91 spheres.
+    EXPECT_DOUBLE_EQ(stats["bytes_per_sphere"].get<double>(), 10 * 108.0 / 91);
 }
 
 TEST_F(CliTest, QuietPrintsNothing) {
