@@ -51,25 +51,46 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRay* rays, int n,
                            TraversalCounts* counts) {
     PacketFound<W> found{splat<W>(0.0f), UInts<W>{} + kNoSphere, UInts<W>{} + kNoSphere,
                          UInts<W>{}};
-    // Lanes without a ray, or whose ray misses the root's bound, walk nothing.
+    if constexpr (Count) ++counts->packets;
+    // Lanes without a ray get an empty segment, so they meet nothing.
     Floats<W> ox{}, oy{}, oz{}, dx{}, dy{}, dz{}, tnear = splat<W>(INFINITY),
                                                   closest = splat<W>(-INFINITY);
     UInts<W> ignore = UInts<W>{} + kNoSphere;
-    unsigned live = 0;
     for (int l = 0; l < n; ++l) {
         const FloatRay& r = rays[l];
         if (!r.traceable) continue;
-        float c = r.tfar;
-        Found root;
-        const bool inside = test_root<AnyHit>(s, r, c, root);
-        if (root.id != kNoSphere) found.t[l] = root.t, found.id[l] = 0;
-        if (!inside) continue;
         ox[l] = r.origin.x, oy[l] = r.origin.y, oz[l] = r.origin.z;
         dx[l] = r.direction.x, dy[l] = r.direction.y, dz[l] = r.direction.z;
-        tnear[l] = r.tnear, closest[l] = c, ignore[l] = r.ignore_sphere;
-        live |= 1u << l;
+        tnear[l] = r.tnear, closest[l] = r.tfar, ignore[l] = r.ignore_sphere;
     }
-    if constexpr (Count) ++counts->packets;
+    UInts<W> lane_bit;
+    for (int l = 0; l < W; ++l) lane_bit[l] = 1u << l;
+    const UInts<W> zero_u{};
+    // test_root() for every lane: the root sphere (id 0), then the root's bound.
+    const LaneProjection<W> root =
+        project_lanes<W>(ox, oy, oz, dx, dy, dz, splat<W>(s.root_center.x),
+                         splat<W>(s.root_center.y), splat<W>(s.root_center.z));
+    const Floats<W> root_r_sq = splat<W>(s.depths[0].radius_sq);
+    const Ints<W> root_within =
+        (root_r_sq - root.miss_sq >= splat<W>(0.0f)) & (ignore != zero_u);
+    unsigned live = (1u << n) - 1;  // untraceable lanes fail the bound test below
+    if (mask_bits<W>(root_within)) {
+        const Floats<W> t = sphere_t_lanes<W>(root, root_r_sq, tnear);
+        const Ints<W> accept = root_within & (t > tnear) & (t < closest);
+        found.t = accept ? t : found.t;
+        found.id = accept ? zero_u : found.id;
+        if constexpr (AnyHit) {
+            live &= ~mask_bits<W>(accept);
+            closest = accept ? splat<W>(-INFINITY) : closest;
+        } else {
+            closest = accept ? t : closest;
+        }
+    }
+    if (s.level == 1) return found;
+    {
+        const LaneSpan<W> span = ball_span_lanes<W>(root, splat<W>(s.depths[0].bound_sq));
+        live &= mask_bits<W>((span.entry < closest) & (span.exit > tnear));
+    }
     if (!live) return found;
 
     PacketEntry<W> stack[kStackSize];
@@ -91,11 +112,7 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRay* rays, int n,
             counts->sphere_tests += 9 * rays_here;
             if (inner) counts->bound_tests += 9 * rays_here;
         }
-        const Ints<W> on = [&] {
-            Ints<W> m{};
-            for (int l = 0; l < W; ++l) m[l] = (active >> l & 1) ? -1 : 0;
-            return m;
-        }();
+        const Ints<W> on = (lane_bit & active) != zero_u;
         const Floats<W> radius_sq = splat<W>(child.radius_sq),
                         bound_sq = splat<W>(child.bound_sq);
         const int base = top;
