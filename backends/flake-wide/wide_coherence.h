@@ -1,8 +1,10 @@
 #pragma once
-// The rule that sends a group of rays to the packet walk: every direction within a small
-// cone of the first ray's, and every origin near the first ray's. Measured (docs/layouts.md):
-// primary and shadow rays of a 16 x 16 tile pass it and run faster as packets; random rays
-// fail it and run faster one at a time. Per-ISA code.
+// The rule that sends a group of rays to the packet walk: every direction within about 8
+// degrees of the first ray's, every origin within 4 (the flake's scale) of its origin.
+// Measured (docs/layouts.md): primary and shadow rays of a 16 x 16 tile pass it and run
+// 1.5-2.5x faster as packets; random rays fail it and run 1.4-1.6x faster one at a time.
+// An origin limit of 0.5 sent some shadow groups to the single walk, for nothing. Per-ISA
+// code.
 
 #include "core/float_ray.h"
 #include "core/sphere_test.h"
@@ -12,8 +14,8 @@ namespace sphereflake::wide::SPHEREFLAKE_ISA_NS {
 /// cos of the widest angle between a group's directions that still walks as a packet.
 inline constexpr float kPacketMinCos = 0.99f;
 /// The farthest a group's origins may lie from the first one's (flake units; the root's
-/// radius is 1).
-inline constexpr float kPacketMaxOriginDistance = 0.5f;
+/// radius is 1): far-apart origins with one direction still share the top families.
+inline constexpr float kPacketMaxOriginDistance = 4.0f;
 
 inline bool coherent(const FloatRay* rays, int n) {
     const FloatRay& first = rays[0];
