@@ -110,4 +110,26 @@ inline unsigned mask_bits(Ints<W> m) {
     }
 }
 
+/// A lane comparison straight to bits: with AVX-512 a compare into a mask register, without
+/// the round trip through a vector of all-ones lanes that the vector extensions take. NaN
+/// lanes compare false, as the C++ operators do.
+enum class Cmp { kLt, kLe, kGt, kGe };
+
+template <Cmp C, int W>
+inline unsigned cmp_bits(Floats<W> a, Floats<W> b) {
+#if defined(__AVX512F__)
+    if constexpr (W == 16) {
+        constexpr int predicate = C == Cmp::kLt   ? _CMP_LT_OQ
+                                  : C == Cmp::kLe ? _CMP_LE_OQ
+                                  : C == Cmp::kGt ? _CMP_GT_OQ
+                                                  : _CMP_GE_OQ;
+        return _mm512_cmp_ps_mask(__m512(a), __m512(b), predicate);
+    }
+#endif
+    if constexpr (C == Cmp::kLt) return mask_bits<W>(a < b);
+    if constexpr (C == Cmp::kLe) return mask_bits<W>(a <= b);
+    if constexpr (C == Cmp::kGt) return mask_bits<W>(a > b);
+    return mask_bits<W>(a >= b);
+}
+
 }  // namespace sphereflake::SPHEREFLAKE_ISA_NS

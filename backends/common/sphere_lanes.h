@@ -54,17 +54,20 @@ inline LaneSpan<W> ball_span_lanes(const LaneProjection<W>& p, Floats<W> bound_s
     return {p.along - half, p.along + half};
 }
 
-/// segment_meets_ball() without the square root, for walks that need no entry distance:
-/// disc = bound_sq - miss_sq >= 0, entry b - sqrt(disc) <= closest (a tie is kept: a lower
-/// id may lie there) and exit b + sqrt(disc) > tnear, compared squared. Conservative bounds
-/// make the rounding of either form harmless.
+/// segment_meets_ball() without the square root, for walks that need no entry distance, as
+/// bits: disc = bound_sq - miss_sq >= 0, entry b - sqrt(disc) <= closest (a tie is kept: a
+/// lower id may lie there) and exit b + sqrt(disc) > tnear, compared squared. Conservative
+/// bounds make the rounding of either form harmless.
 template <int W>
-inline Ints<W> segment_meets_ball_lanes(const LaneProjection<W>& p, Floats<W> disc,
+inline unsigned segment_meets_ball_bits(const LaneProjection<W>& p, Floats<W> disc,
                                         Floats<W> tnear, Floats<W> closest) {
     const Floats<W> zero = splat<W>(0.0f);
     const Floats<W> to_far = p.along - closest, to_near = tnear - p.along;
-    return (disc >= zero) & ((to_far <= zero) | (to_far * to_far <= disc)) &
-           ((to_near < zero) | (to_near * to_near < disc));
+    return cmp_bits<Cmp::kGe, W>(disc, zero) &
+           (cmp_bits<Cmp::kLe, W>(to_far, zero) |
+            cmp_bits<Cmp::kLe, W>(to_far * to_far, disc)) &
+           (cmp_bits<Cmp::kLt, W>(to_near, zero) |
+            cmp_bits<Cmp::kLt, W>(to_near * to_near, disc));
 }
 
 }  // namespace sphereflake::SPHEREFLAKE_ISA_NS

@@ -98,7 +98,7 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRay* rays, int n,
     stack[top++] = PacketEntry<W>{tnear, live, 0.0f, 0, 0, 0};
     while (top > 0) {
         const PacketEntry<W>& e = stack[--top];
-        const unsigned active = e.rays & live & mask_bits<W>(e.entry <= closest);
+        const unsigned active = e.rays & live & cmp_bits<Cmp::kLe, W>(e.entry, closest);
         if (!active) continue;
         const std::uint32_t family = e.family, owner = e.id;
         const int depth = e.depth + 1;  // the children's depth
@@ -146,8 +146,8 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRay* rays, int n,
             }
             if (!inner) continue;
             const LaneSpan<W> span = ball_span_lanes<W>(p, bound_sq);
-            const unsigned meets =
-                mask_bits<W>(on & (span.entry <= closest) & (span.exit > tnear)) & live;
+            const unsigned meets = cmp_bits<Cmp::kLe, W>(span.entry, closest) &
+                                   cmp_bits<Cmp::kGt, W>(span.exit, tnear) & active & live;
             if (!meets) continue;
             PacketEntry<W> child_entry{
                 span.entry,         meets, span.entry[__builtin_ctz(meets)],

@@ -130,10 +130,11 @@ struct SingleWalker {
                 load_first<W>(fam.y + c * W, lanes), load_first<W>(fam.z + c * W, lanes));
             const unsigned valid = (1u << lanes) - 1;
             unsigned candidates =
-                mask_bits<W>(radius_sq - proj[c].miss_sq >= splat<W>(0.0f)) & valid;
+                cmp_bits<Cmp::kGe, W>(radius_sq - proj[c].miss_sq, splat<W>(0.0f)) & valid;
             if (!candidates) continue;
             const Floats<W> t = sphere_t_lanes<W>(proj[c], radius_sq, tnear);
-            candidates &= mask_bits<W>((t > tnear) & (t <= splat<W>(closest)));
+            candidates &=
+                cmp_bits<Cmp::kGt, W>(t, tnear) & cmp_bits<Cmp::kLe, W>(t, splat<W>(closest));
             while (candidates) {
                 const int l = __builtin_ctz(candidates);
                 candidates &= candidates - 1;
@@ -156,9 +157,8 @@ struct SingleWalker {
             const int lanes = std::min(W, 9 - c * W);
             const unsigned valid = (1u << lanes) - 1;
             const Floats<W> disc = bound_sq - proj[c].miss_sq;
-            unsigned meets = mask_bits<W>(segment_meets_ball_lanes<W>(proj[c], disc, tnear,
-                                                                      splat<W>(closest))) &
-                             valid;
+            unsigned meets =
+                (segment_meets_ball_bits<W>(proj[c], disc, tnear, splat<W>(closest))) & valid;
             while (meets) {
                 const int l = __builtin_ctz(meets);
                 meets &= meets - 1;
