@@ -168,6 +168,7 @@ std::vector<std::string> bench_specs() {
     specs.push_back("flake-wide:walk=packet");
     specs.push_back("flake-wide:walk=single,flight=1");
     specs.push_back("flake-wide:walk=single,flight=2");
+    specs.push_back("flake-wide:walk=single,flight=8");
     for (Isa isa : {Isa::kAvx2, Isa::kSse2})
         if (isa != best_isa() && cpu_supports(isa))
             specs.push_back("flake-wide:isa=" + std::string(isa_name(isa)));

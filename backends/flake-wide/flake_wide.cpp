@@ -53,12 +53,13 @@ FlakeWide::FlakeWide(const std::string& options) : isa_(best_isa()) {
             scene_.rule = wide::WalkRule::kSingle;
         } else if (word == "walk=packet") {
             scene_.rule = wide::WalkRule::kPacket;
-        } else if (word == "flight=1" || word == "flight=2" || word == "flight=4") {
+        } else if (word == "flight=1" || word == "flight=2" || word == "flight=4" ||
+                   word == "flight=8") {
             scene_.in_flight = word.back() - '0';
         } else {
             throw std::invalid_argument("flake-wide: unknown option '" + std::string(word) +
                                         "'; allowed: isa=sse2|avx2|avx512, "
-                                        "walk=auto|single|packet, flight=1|2|4");
+                                        "walk=auto|single|packet, flight=1|2|4|8");
         }
     }
     kernels_ = kernels_for(isa_);

@@ -40,7 +40,7 @@ struct WideScene {
     glm::vec3 root_center{0.0f};
     std::array<WideDepth, kMaxFlakeLevel> depths{};
     WalkRule rule = WalkRule::kAuto;
-    int in_flight = 4;  ///< single rays stepped in turn: 1, 2 or 4
+    int in_flight = 4;  ///< single rays stepped in turn: 1, 2, 4 or 8
 };
 
 /// The walks of one ISA variant.

@@ -52,6 +52,9 @@ void trace_groups(const WideScene& s, std::span<const Ray> rays, Result&& result
                 case 2:
                     walk_interleaved<AnyHit, Count, 2>(s, frays, n, counts, done);
                     break;
+                case 8:
+                    walk_interleaved<AnyHit, Count, 8>(s, frays, n, counts, done);
+                    break;
                 default:
                     walk_interleaved<AnyHit, Count, 4>(s, frays, n, counts, done);
                     break;
