@@ -6,7 +6,9 @@
 #include <utility>
 
 #include "backends/bruteforce/bruteforce.h"
+#include "backends/common/isa.h"
 #include "backends/embree/embree_backend.h"
+#include "backends/flake-wide/flake_wide.h"
 #include "backends/skiparray-2005/skiparray_2005.h"
 #include "backends/skiparray/skiparray.h"
 
@@ -47,9 +49,20 @@ std::pair<std::string_view, std::string> split_spec(std::string_view spec) {
 
 std::span<const BackendInfo> backend_registry() {
     static const std::vector<BackendInfo> registry = {
+        BackendInfo{
+            "flake-wide",
+            "the flake's 9-ary tree, 9 children a family in SIMD lanes (12 bytes/sphere), "
+            "nearest first (default); isa=" +
+                std::string(isa_name(best_isa())) + " (this CPU: " + supported_isa_names() +
+                "), walk=auto|single|packet",
+            kMaxFlakeLevel, &FlakeWide::estimate_bytes,
+            [](const std::string& options) -> std::unique_ptr<Backend> {
+                return std::make_unique<FlakeWide>(options);
+            },
+            "bruteforce"},
         entry<SkipArray>("skiparray",
                          "stackless skip-array walk in float: 16-byte nodes, tight per-depth "
-                         "bounds, robust sphere test (default)",
+                         "bounds, robust sphere test",
                          kMaxFlakeLevel, "bruteforce"),
         entry<SkipArray2005>("skiparray-2005",
                              "the 2005 program's 72-byte double skip array, bit-exact with "

@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 #include <tbb/info.h>
 
+#include "backends/common/isa.h"
 #include "backends/embree/embree_backend.h"
 #include "backends/registry.h"
 #include "bench/bench_rays.h"
@@ -22,7 +23,16 @@ std::optional<int> parse_image_side(std::string_view value) {
     return side;
 }
 
-void add_run_context(int image_side) {
+namespace {
+
+std::string isa_or_own(const Backend& backend) {
+    const std::string isa = backend.isa();
+    return isa.empty() ? "its own (Embree picks its kernels at run time)" : isa;
+}
+
+}  // namespace
+
+void add_run_context(int image_side, const std::vector<std::string>& specs) {
     const auto rays = [](std::uint64_t n) { return std::to_string(n); };
     const std::uint64_t pixels = std::uint64_t(image_side) * std::uint64_t(image_side);
     benchmark::AddCustomContext("sphereflake_commit", SPHEREFLAKE_COMMIT);
@@ -36,6 +46,10 @@ void add_run_context(int image_side) {
     benchmark::AddCustomContext("workers_all",
                                 std::to_string(tbb::info::default_concurrency()));
     // The load average at the start is Google Benchmark's own "load_avg".
+    benchmark::AddCustomContext("isa", std::string(isa_name(best_isa())));  // dispatch picks
+    for (const std::string& spec : specs)
+        if (spec.rfind("bruteforce", 0) != 0)
+            benchmark::AddCustomContext("isa:" + spec, isa_or_own(*create_backend(spec)));
 }
 
 void warm_up() {

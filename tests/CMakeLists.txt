@@ -15,6 +15,7 @@ add_executable(sphereflake_test
     conformance_test.cpp
     cost_map_test.cpp
     embree_test.cpp
+    flake_wide_test.cpp
     generator_test.cpp
     image_io_test.cpp
     reference_image_test.cpp
