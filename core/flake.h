@@ -29,6 +29,9 @@ struct FlakeNode {
     double radius;        ///< exact 2005 double radius (the same for every node of a depth)
     std::uint64_t index;  ///< depth-first pre-order position: the sphere id
     int depth;            ///< 0 for the root
+    /// Breadth-first position (root 0, its children 1-9, theirs 10-90, ...): where a layout
+    /// that stores families level by level puts the node, with no division to find it.
+    std::uint64_t breadth_index;
 };
 
 /// The parameters of every node at one depth of a flake of a given level.
@@ -85,27 +88,29 @@ struct FlakeWalker {
     // Subtrees larger than this are generated as parallel tasks, smaller ones serially.
     static constexpr std::uint64_t kParallelSubtree = 8000;
 
-    void emit(const glm::dvec3& center, const glm::dvec3& axis, std::uint64_t index,
-              int depth) const {
+    void emit(const glm::dvec3& center, const glm::dvec3& axis, std::uint64_t index, int depth,
+              std::uint64_t breadth_index) const {
         const FlakeDepth& here = layout.depth(depth);
-        sink(FlakeNode{center, here.radius, index, depth});
+        sink(FlakeNode{center, here.radius, index, depth, breadth_index});
         if (here.height == 1) return;
 
         const FlakeDepth& below = layout.depth(depth + 1);
         const auto children = place_children(center, axis, here.radius, below.radius);
         if (below.subtree_size < kParallelSubtree) {
-            for (int i = 0; i < 9; ++i) emit_child(children, index, depth, i);
+            for (int i = 0; i < 9; ++i) emit_child(children, index, depth, breadth_index, i);
             return;
         }
-        tbb::parallel_for(0, 9, [&](int i) { emit_child(children, index, depth, i); });
+        tbb::parallel_for(0, 9,
+                          [&](int i) { emit_child(children, index, depth, breadth_index, i); });
     }
 
     void emit_child(const std::array<ChildPlacement, 9>& children, std::uint64_t parent_index,
-                    int parent_depth, int i) const {
+                    int parent_depth, std::uint64_t parent_breadth_index, int i) const {
         const std::uint64_t stride = layout.depth(parent_depth + 1).subtree_size;
         const auto& child = children[static_cast<std::size_t>(i)];
-        emit(child.center, child.axis,
-             parent_index + 1 + static_cast<std::uint64_t>(i) * stride, parent_depth + 1);
+        const auto n = static_cast<std::uint64_t>(i);
+        emit(child.center, child.axis, parent_index + 1 + n * stride, parent_depth + 1,
+             9 * parent_breadth_index + 1 + n);
     }
 };
 
@@ -114,7 +119,7 @@ struct FlakeWalker {
 template <typename Sink>
 void generate_flake(const FlakeLayout& layout, Sink&& sink) {
     detail::FlakeWalker<std::remove_reference_t<Sink>> walker{layout, sink};
-    walker.emit(glm::dvec3(0.0), flake_root_axis(), 0, 0);
+    walker.emit(glm::dvec3(0.0), flake_root_axis(), 0, 0, 0);
 }
 
 }  // namespace sphereflake

@@ -66,6 +66,27 @@ TEST(Generator, SphereCountsOfLevelsOneToSeven) {
     }
 }
 
+TEST(Generator, BreadthIndicesNumberEachDepthInParentOrder) {
+    // Depth d holds breadth indices [(9^d - 1) / 8, (9^(d+1) - 1) / 8), each used once, and
+    // child i of the node at breadth b sits at 9 b + 1 + i, its id at parent id + 1 + i * size.
+    const int level = 5;
+    const FlakeLayout layout(level);
+    const std::vector<FlakeNode> nodes = generate_all(level);
+    std::vector<std::uint64_t> id_of(nodes.size(), ~std::uint64_t(0));
+    for (const FlakeNode& n : nodes) {
+        ASSERT_GE(n.breadth_index, flake_sphere_count(n.depth));
+        ASSERT_LT(n.breadth_index, flake_sphere_count(n.depth + 1));
+        ASSERT_EQ(id_of[n.breadth_index], ~std::uint64_t(0)) << "used twice";
+        id_of[n.breadth_index] = n.index;
+    }
+    for (std::uint64_t b = 0; b < flake_sphere_count(level - 1); ++b) {
+        const FlakeNode& parent = nodes[id_of[b]];
+        const std::uint64_t size = layout.depth(parent.depth + 1).subtree_size;
+        for (std::uint64_t i = 0; i < 9; ++i)
+            EXPECT_EQ(id_of[9 * b + 1 + i], parent.index + 1 + i * size);
+    }
+}
+
 TEST(Generator, ParallelRunEqualsSerialRun) {
     std::vector<FlakeNode> serial;
     {
@@ -78,6 +99,7 @@ TEST(Generator, ParallelRunEqualsSerialRun) {
         ASSERT_EQ(serial[i].center, parallel[i].center) << "sphere " << i;
         ASSERT_EQ(serial[i].radius, parallel[i].radius) << "sphere " << i;
         ASSERT_EQ(serial[i].depth, parallel[i].depth) << "sphere " << i;
+        ASSERT_EQ(serial[i].breadth_index, parallel[i].breadth_index) << "sphere " << i;
     }
 }
 
