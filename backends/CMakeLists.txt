@@ -13,6 +13,13 @@ target_link_libraries(sphereflake_backends PUBLIC
 
 # Embree 4 first, Embree 3 (Debian 12) otherwise; only backends/embree/ sees its headers.
 find_package(embree 3 REQUIRED)
-add_library(sphereflake_embree STATIC embree/embree_api.cpp embree/embree_backend.cpp)
+add_library(sphereflake_embree STATIC embree/embree_api.cpp embree/embree_backend.cpp
+    embree/embree_bvh_builder.cpp)
 target_link_libraries(sphereflake_embree PUBLIC sphereflake::core PRIVATE embree)
 target_link_libraries(sphereflake_backends PUBLIC sphereflake_embree)
+
+# The generic SAH BVH layouts (bvh2, bvh4, bvh8): Embree's builder makes the tree (in
+# backends/embree/embree_bvh_builder.cpp), these files hold the nodes and the walks.
+add_library(sphereflake_bvh STATIC bvh/bvh_build.cpp bvh/bvh2.cpp bvh/bvh_wide.cpp)
+target_link_libraries(sphereflake_bvh PUBLIC sphereflake::core sphereflake_embree)
+target_link_libraries(sphereflake_backends PUBLIC sphereflake_bvh)

@@ -6,6 +6,8 @@
 #include <utility>
 
 #include "backends/bruteforce/bruteforce.h"
+#include "backends/bvh/bvh2.h"
+#include "backends/bvh/bvh_wide.h"
 #include "backends/embree/embree_backend.h"
 #include "backends/skiparray-2005/skiparray_2005.h"
 #include "backends/skiparray/skiparray.h"
@@ -63,6 +65,18 @@ std::span<const BackendInfo> backend_registry() {
                                     "Embree's built-in spheres and its own intersector "
                                     "(what a user would pick instead)",
                                     ""),
+        entry<bvh::Bvh2>("bvh2",
+                         "generic binary SAH BVH built by Embree's builder, 32-byte nodes, "
+                         "walked nearest child first (the flake-agnostic control)",
+                         bvh::kMaxBvhLevel, "bruteforce"),
+        entry<bvh::Bvh4>("bvh4",
+                         "generic 4-wide SAH BVH built by Embree's builder, SoA boxes tested "
+                         "in 4 lanes",
+                         bvh::kMaxBvhLevel, "bruteforce"),
+        entry<bvh::Bvh8>("bvh8",
+                         "generic 8-wide SAH BVH built by Embree's builder, SoA boxes tested "
+                         "in 8 lanes",
+                         bvh::kMaxBvhLevel, "bruteforce"),
         entry<BruteForceFloat>("bruteforce",
                                "every sphere for every ray, robust float test (oracle; "
                                "levels 1-5)",

@@ -1,0 +1,149 @@
+#include "backends/bvh/bvh2.h"
+
+#include <stdexcept>
+#include <utility>
+
+namespace sphereflake::bvh {
+namespace {
+
+/// Nodes and leaves of a built tree, checked to fit the layout.
+struct TreeShape {
+    std::uint64_t pairs = 0;
+    unsigned depth = 0;
+};
+
+void measure(const BuildNode& node, unsigned depth, TreeShape& shape) {
+    shape.depth = std::max(shape.depth, depth);
+    if (node.leaf) return;
+    if (node.count != 2)
+        throw std::logic_error("bvh2: Embree made a node of " + std::to_string(node.count) +
+                               " children");
+    ++shape.pairs;
+    for (const BuildNode* child : node.children()) measure(*child, depth + 1, shape);
+}
+
+/// Writes the tree depth first: a node's children pair, then the first child's subtree.
+struct Flattener {
+    const BuiltFlake& flake;
+    std::vector<Bvh2Pair>& pairs;
+    std::vector<LeafSphere>& spheres;
+    std::uint32_t next_pair = 0;
+    std::uint32_t next_sphere = 0;
+
+    void emit(const BuildNode& node, const BuildBox& box, Bvh2Node& out) {
+        out.lower = box.lower;
+        out.upper = box.upper;
+        if (node.leaf) {
+            out.first = next_sphere;
+            out.count = node.count;
+            for (const std::uint32_t id : node.prims())
+                spheres[next_sphere++] = flake.by_id[id];
+            return;
+        }
+        const std::uint32_t pair = next_pair++;
+        out.first = pair;
+        out.count = 0;
+        for (int i = 0; i < 2; ++i)
+            emit(*node.children()[i], node.bounds()[i], pairs[pair].child[i]);
+    }
+};
+
+BuildBox root_box(const BuildNode& root, const BuiltFlake& flake) {
+    if (root.leaf) return leaf_box(root.prims(), flake);
+    BuildBox box = empty_box();
+    for (const BuildBox& b : root.bounds()) box = box_union(box, b);
+    return box;
+}
+
+// Stack entries: the walk never goes deeper than the builder's depth limit.
+constexpr unsigned kMaxDepth = 64;
+
+/// Slab test of one box: true when the segment (tnear, tfar) meets it, with the entry
+/// distance in `entry`. NaN (0 * inf, a ray in a face's plane) leaves a bound as it was.
+inline bool meets_box(const Bvh2Node& n, const SlabRay& s, float tnear, float tfar,
+                      float& entry) {
+    const float* lower = &n.lower.x;
+    const float* upper = &n.upper.x;
+    float t0 = tnear, t1 = tfar;
+    for (int a = 0; a < 3; ++a) {
+        const float near = ((s.sign[a] ? upper : lower)[a] - s.origin[a]) * s.inv[a];
+        const float far = ((s.sign[a] ? lower : upper)[a] - s.origin[a]) * s.inv[a];
+        t0 = near > t0 ? near : t0;
+        t1 = far < t1 ? far : t1;
+    }
+    entry = t0;
+    return t0 <= t1;
+}
+
+}  // namespace
+
+BvhBuildSettings Bvh2::settings() {
+    return BvhBuildSettings{.branching = 2, .max_leaf_size = 4, .max_depth = kMaxDepth};
+}
+
+// Measured peak (see docs/layouts_bvh.md): generation, Embree's 32-byte build primitives and
+// its tree live together during the build.
+std::uint64_t Bvh2::estimate_bytes(int level) {
+    return flake_sphere_count(level) * 160 + 64 * 1024;
+}
+
+BuildStats Bvh2::build_structure(int level) {
+    BuiltFlake flake = build_flake_bvh(level, settings());
+    const BuildNode& root = flake.tree->root();
+    TreeShape shape;
+    measure(root, 0, shape);
+    if (shape.depth >= kMaxDepth) throw std::logic_error("bvh2: tree deeper than its stack");
+    pairs_.assign(shape.pairs, Bvh2Pair{});
+    spheres_.resize(flake.by_id.size());
+    radius_ = flake.radius;
+    Flattener flat{flake, pairs_, spheres_};
+    flat.emit(root, root_box(root, flake), root_);
+    const std::uint64_t bytes = pairs_.size() * sizeof(Bvh2Pair) + sphere_bytes();
+    return {0, bytes, 1 + 2 * pairs_.size(), spheres_.size()};
+}
+
+template <bool AnyHit, bool Count>
+void Bvh2::walk(const FloatRay& r, Closest& c, TraversalCounts* counts) const {
+    const SlabRay s = slab_ray(r);
+    float entry;
+    if (!meets_box(root_, s, r.tnear, c.t, entry)) return;
+    const Bvh2Node* stack[kMaxDepth];
+    float stack_entry[kMaxDepth];
+    int top = 0;
+    const Bvh2Node* node = &root_;
+    for (;;) {
+        if (node->count == 0) {
+            // Inner node: both children's boxes, the nearer visited first.
+            if constexpr (Count) ++counts->nodes;
+            const Bvh2Pair& pair = pairs_[node->first];
+            float e0, e1;
+            const bool h0 = meets_box(pair.child[0], s, r.tnear, c.t, e0);
+            const bool h1 = meets_box(pair.child[1], s, r.tnear, c.t, e1);
+            if (h0 && h1) {
+                const bool second_first = e1 < e0;
+                stack[top] = &pair.child[second_first ? 0 : 1];
+                stack_entry[top++] = second_first ? e0 : e1;
+                node = &pair.child[second_first ? 1 : 0];
+                continue;
+            }
+            if (h0 || h1) {
+                node = &pair.child[h0 ? 0 : 1];
+                continue;
+            }
+        } else if (test_leaf<AnyHit, Count>(spheres_.data(), node->first, node->count, r,
+                                            radius_, c, counts)) {
+            return;
+        }
+        // Next: the nearest pushed box the closest hit has not passed (ties stay: a lower
+        // id may sit at the same distance).
+        do {
+            if (top == 0) return;
+            --top;
+        } while (stack_entry[top] > c.t);
+        node = stack[top];
+    }
+}
+
+template class BvhBackend<Bvh2>;
+
+}  // namespace sphereflake::bvh
