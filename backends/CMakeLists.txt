@@ -20,6 +20,7 @@ target_link_libraries(sphereflake_backends PUBLIC sphereflake_embree)
 
 # The generic SAH BVH layouts (bvh2, bvh4, bvh8): Embree's builder makes the tree (in
 # backends/embree/embree_bvh_builder.cpp), these files hold the nodes and the walks.
-add_library(sphereflake_bvh STATIC bvh/bvh_build.cpp bvh/bvh2.cpp bvh/bvh_wide.cpp)
+add_library(sphereflake_bvh STATIC bvh/bvh_build.cpp bvh/bvh_options.cpp bvh/bvh2.cpp
+    bvh/bvh_wide.cpp)
 target_link_libraries(sphereflake_bvh PUBLIC sphereflake::core sphereflake_embree)
 target_link_libraries(sphereflake_backends PUBLIC sphereflake_bvh)

@@ -7,6 +7,7 @@
 
 #include "backends/bruteforce/bruteforce.h"
 #include "backends/bvh/bvh2.h"
+#include "backends/bvh/bvh_options.h"
 #include "backends/bvh/bvh_wide.h"
 #include "backends/embree/embree_backend.h"
 #include "backends/skiparray-2005/skiparray_2005.h"
@@ -65,18 +66,18 @@ std::span<const BackendInfo> backend_registry() {
                                     "Embree's built-in spheres and its own intersector "
                                     "(what a user would pick instead)",
                                     ""),
-        entry<bvh::Bvh2>("bvh2",
-                         "generic binary SAH BVH built by Embree's builder, 32-byte nodes, "
-                         "walked nearest child first (the flake-agnostic control)",
-                         bvh::kMaxBvhLevel, "bruteforce"),
-        entry<bvh::Bvh4>("bvh4",
-                         "generic 4-wide SAH BVH built by Embree's builder, SoA boxes tested "
-                         "in 4 lanes",
-                         bvh::kMaxBvhLevel, "bruteforce"),
-        entry<bvh::Bvh8>("bvh8",
-                         "generic 8-wide SAH BVH built by Embree's builder, SoA boxes tested "
-                         "in 8 lanes",
-                         bvh::kMaxBvhLevel, "bruteforce"),
+        bvh::registry_entry<bvh::Bvh2>(
+            "bvh2",
+            "generic binary SAH BVH built by Embree's builder, 32-byte nodes, "
+            "walked nearest child first (the flake-agnostic control)"),
+        bvh::registry_entry<bvh::Bvh4>(
+            "bvh4",
+            "generic 4-wide SAH BVH built by Embree's builder, SoA boxes tested "
+            "in 4 lanes"),
+        bvh::registry_entry<bvh::Bvh8>(
+            "bvh8",
+            "generic 8-wide SAH BVH built by Embree's builder, SoA boxes tested "
+            "in 8 lanes"),
         entry<BruteForceFloat>("bruteforce",
                                "every sphere for every ray, robust float test (oracle; "
                                "levels 1-5)",

@@ -7,6 +7,7 @@ set(SPHEREFLAKE_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference"
 
 add_executable(sphereflake_test
     bench_smoke_test.cpp
+    bvh_test.cpp
     camera_test.cpp
     cli_runner.cpp
     cli_test.cpp

@@ -97,6 +97,9 @@ std::vector<ConformanceCase> conformance_cases() {
     for (const char* spec : {"embree-user:path=1", "embree-user:path=4", "embree-user:path=16",
                              "embree-user:path=stream"})
         cases.push_back({spec, 4});
+    // The bvh layouts' extremes of leaf size: one sphere a leaf, and sixteen.
+    for (const char* spec : {"bvh2:leaf=1", "bvh4:leaf=16,cost=8", "bvh8:leaf=16,cost=4"})
+        cases.push_back({spec, 5});
     return cases;
 }
 

@@ -88,7 +88,7 @@ std::uint64_t Bvh2::estimate_bytes(int level) {
 }
 
 BuildStats Bvh2::build_structure(int level) {
-    BuiltFlake flake = build_flake_bvh(level, settings());
+    BuiltFlake flake = build_flake_bvh(level, this->settings_);
     const BuildNode& root = flake.tree->root();
     TreeShape shape;
     measure(root, 0, shape);

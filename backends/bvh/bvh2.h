@@ -18,7 +18,8 @@ static_assert(sizeof(Bvh2Pair) == 64);
 
 class Bvh2 final : public BvhBackend<Bvh2> {
   public:
-    /// Embree's builder settings for this layout.
+    explicit Bvh2(const BvhBuildSettings& settings) : BvhBackend(settings) {}
+    /// Embree's builder settings for this layout, unless options say otherwise.
     static BvhBuildSettings settings();
     static std::uint64_t estimate_bytes(int level);
 

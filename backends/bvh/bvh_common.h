@@ -122,6 +122,9 @@ void trace_each(std::span<const Ray> rays, Walk&& walk, Result&& result) {
 template <typename Layout>
 class BvhBackend : public Backend {
   public:
+    static constexpr int kMaxLevel = kMaxBvhLevel;
+    explicit BvhBackend(const BvhBuildSettings& settings) : settings_(settings) {}
+
     void intersect(std::span<const Ray> rays, std::span<Hit> hits) const override {
         trace_each(
             rays,
@@ -170,6 +173,7 @@ class BvhBackend : public Backend {
     const Layout& layout() const { return static_cast<const Layout&>(*this); }
     std::uint64_t sphere_bytes() const { return spheres_.size() * sizeof(LeafSphere); }
 
+    BvhBuildSettings settings_;
     std::vector<LeafSphere> spheres_;  ///< in leaf order
     Radii radius_{};
 };

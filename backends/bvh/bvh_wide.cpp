@@ -79,7 +79,7 @@ std::uint64_t WideBvh<N>::estimate_bytes(int level) {
 
 template <int N>
 BuildStats WideBvh<N>::build_structure(int level) {
-    BuiltFlake flake = build_flake_bvh(level, settings());
+    BuiltFlake flake = build_flake_bvh(level, this->settings_);
     const BuildNode& root = flake.tree->root();
     TreeShape shape;
     measure(root, 0, shape);

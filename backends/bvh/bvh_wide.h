@@ -13,6 +13,8 @@ namespace sphereflake::bvh {
 template <int N>
 class WideBvh final : public BvhBackend<WideBvh<N>> {
   public:
+    explicit WideBvh(const BvhBuildSettings& settings) : BvhBackend<WideBvh<N>>(settings) {}
+    /// Embree's builder settings for this layout, unless options say otherwise.
     static BvhBuildSettings settings();
     static std::uint64_t estimate_bytes(int level);
 

@@ -1,0 +1,79 @@
+// The generic SAH BVHs (bvh2, bvh4, bvh8) against the skip array: the same picture to the
+// last bit at every level and builder setting, and counters that say what the walk did.
+
+#include <gtest/gtest.h>
+
+#include "backends/bvh/bvh_nodes.h"
+#include "backends/registry.h"
+#include "tests/random_rays.h"
+#include "tests/test_support.h"
+
+namespace sphereflake {
+namespace {
+
+constexpr const char* kKeys[] = {"bvh2", "bvh4", "bvh8"};
+
+void expect_same_picture(const Image& want, const Image& got, const std::string& what) {
+    ASSERT_EQ(want.mean.size(), got.mean.size()) << what;
+    for (std::size_t i = 0; i < want.mean.size(); ++i)
+        ASSERT_EQ(want.mean[i], got.mean[i]) << what << " pixel " << i;
+}
+
+// One sphere test, one tie rule, a box test that never loses a hit: skiparray's picture.
+// Level 8 (5.4 M spheres, a few seconds a build) only for the widest layout; the benchmark
+// checks every layout's answers against skiparray's at levels 3 to 9 before it times them.
+TEST(Bvh, EveryWidthIsBitIdenticalToSkipArray) {
+    for (int level = 1; level <= 8; ++level) {
+        const View view{level <= 6 ? 160 : 96, level <= 6 ? 120 : 96, level == 8 ? 1 : 4};
+        const Image ours = test::render_with("skiparray", level, view);
+        for (const char* key : kKeys)
+            if (level < 8 || std::string(key) == "bvh8")
+                expect_same_picture(ours, test::render_with(key, level, view),
+                                    std::string(key) + " level " + std::to_string(level));
+    }
+}
+
+// Leaf sizes and SAH costs change the tree, never the answer.
+TEST(Bvh, EveryBuilderSettingKeepsThePicture) {
+    const View view{96, 72, 4};
+    const Image ours = test::render_with("skiparray", 5, view);
+    for (const char* spec : {"bvh2:leaf=1", "bvh2:leaf=16,cost=8", "bvh4:cost=0.5",
+                             "bvh8:leaf=2", "bvh8:leaf=16,cost=4"})
+        expect_same_picture(ours, test::render_with(spec, 5, view), spec);
+}
+
+TEST(Bvh, OptionsAreChecked) {
+    EXPECT_EQ(check_backend_spec("bvh8:leaf=4,cost=2"), "");
+    EXPECT_NE(check_backend_spec("bvh2:leaf=17").find("leaf=1..16"), std::string::npos);
+    EXPECT_NE(check_backend_spec("bvh4:cost=x").find("'cost=x'"), std::string::npos);
+    EXPECT_NE(check_backend_spec("bvh8:fast").find("allowed"), std::string::npos);
+    EXPECT_EQ(find_backend("bvh8")->max_level, bvh::kMaxBvhLevel);
+    EXPECT_THROW(test::build_backend("bvh2", bvh::kMaxBvhLevel + 1), std::invalid_argument);
+}
+
+// Wider nodes mean fewer node visits for the same rays; every ray that hits tests a sphere.
+TEST(Bvh, CountsShrinkWithWidth) {
+    const std::vector<Ray> rays =
+        test::random_rays(test::RayOrigins::kOutside, 4000, 20261214, 5);
+    double nodes[3] = {};
+    for (int w = 0; w < 3; ++w) {
+        const auto backend = test::build_backend(kKeys[w], 5);
+        const auto counts = backend->count_traversal(rays, false);
+        ASSERT_TRUE(counts) << kKeys[w];
+        EXPECT_EQ(counts->rays, rays.size());
+        std::vector<Hit> hits(rays.size());
+        backend->intersect(rays, hits);
+        std::uint64_t hit_count = 0;
+        for (const Hit& h : hits) hit_count += h.hit();
+        EXPECT_GE(counts->sphere_tests, hit_count) << kKeys[w];
+        nodes[w] = double(counts->nodes) / double(rays.size());
+        // Any-hit stops at the first sphere: never more work than closest hit.
+        const auto any = backend->count_traversal(rays, true);
+        EXPECT_LE(any->sphere_tests, counts->sphere_tests) << kKeys[w];
+    }
+    EXPECT_GT(nodes[0], nodes[1]);
+    EXPECT_GT(nodes[1], nodes[2]);
+}
+
+}  // namespace
+}  // namespace sphereflake
