@@ -77,14 +77,19 @@ inline bool meets_box(const Bvh2Node& n, const SlabRay& s, float tnear, float tf
 
 }  // namespace
 
+// A box step costed at four sphere tests: at levels 6 and 8 as fast as 1 or 2 and half
+// the memory (docs/layouts_bvh.md).
 BvhBuildSettings Bvh2::settings() {
-    return BvhBuildSettings{.branching = 2, .max_leaf_size = 4, .max_depth = kMaxDepth};
+    return BvhBuildSettings{
+        .branching = 2, .max_leaf_size = 4, .max_depth = kMaxDepth, .traversal_cost = 4.0f};
 }
 
-// Measured peak (see docs/layouts_bvh.md): generation, Embree's 32-byte build primitives and
-// its tree live together during the build.
+// The build's peak, not what stays: the id-order spheres (16 B), Embree's build primitives
+// (32 B) and its tree live together, then the tree and our nodes. Measured with
+// /usr/bin/time -v at level 9: 4.13 GB peak RSS, 82 B/sphere above the process' 150 MB
+// base (level 8: 79); what stays is 37 B/sphere.
 std::uint64_t Bvh2::estimate_bytes(int level) {
-    return flake_sphere_count(level) * 160 + 64 * 1024;
+    return flake_sphere_count(level) * 96 + 64 * 1024;
 }
 
 BuildStats Bvh2::build_structure(int level) {

@@ -4,7 +4,9 @@
 // and the per-ray loop. A layout adds its node struct, its flattening and its walk.
 
 #include <array>
+#include <bit>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <vector>
@@ -76,6 +78,14 @@ inline SlabRay slab_ray(const FloatRay& r) {
     return {r.origin, inv, {inv.x < 0, inv.y < 0, inv.z < 0}};
 }
 
+/// std::nextafter(x, +inf) without the library call (x is never NaN here; +inf stays).
+inline float next_up(float x) {
+    if (!(x < INFINITY)) return x;
+    if (x == 0.0f) return std::numeric_limits<float>::denorm_min();
+    const auto bits = std::bit_cast<std::uint32_t>(x);
+    return std::bit_cast<float>(x > 0.0f ? bits + 1 : bits - 1);
+}
+
 /// Tests the spheres of one leaf. Closest hit: keeps the nearest, and among equally near
 /// the lowest id, as a walk in id order would; sphere_hit's t does not depend on its tfar,
 /// so passing one ulp past the closest t finds the ties. Any hit: true at the first sphere
@@ -96,8 +106,7 @@ inline bool test_leaf(const LeafSphere* spheres, std::uint32_t first, std::uint3
                 return true;
             }
         } else {
-            const float t =
-                sphere_hit(p, radius[sphere.depth()], r.tnear, std::nextafter(c.t, INFINITY));
+            const float t = sphere_hit(p, radius[sphere.depth()], r.tnear, next_up(c.t));
             if (t < c.t || (t == c.t && c.sphere != kNoSphere && id < c.sphere))
                 c = Closest{t, id, s};
         }

@@ -66,15 +66,20 @@ struct Flattener {
 
 }  // namespace
 
+// A box step costed at four sphere tests: the fastest of 1, 2, 4 at levels 6 and 8, and a
+// third of the memory of 1 (docs/layouts_bvh.md).
 template <int N>
 BvhBuildSettings WideBvh<N>::settings() {
-    return BvhBuildSettings{.branching = N, .max_leaf_size = 8, .max_depth = kMaxDepth};
+    return BvhBuildSettings{
+        .branching = N, .max_leaf_size = 8, .max_depth = kMaxDepth, .traversal_cost = 4.0f};
 }
 
-// Measured peak (see docs/layouts_bvh.md); the tree is smaller than bvh2's.
+// The build's peak (as for bvh2, with a smaller tree). Measured with /usr/bin/time -v at
+// level 9: bvh8 3.58 GB peak RSS, 71 B/sphere above the process' 150 MB base; level 8:
+// bvh4 64, bvh8 68. What stays is 27-30 B/sphere.
 template <int N>
 std::uint64_t WideBvh<N>::estimate_bytes(int level) {
-    return flake_sphere_count(level) * 112 + 64 * 1024;
+    return flake_sphere_count(level) * 88 + 64 * 1024;
 }
 
 template <int N>
@@ -130,12 +135,12 @@ void WideBvh<N>::walk(const FloatRay& r, Closest& c, TraversalCounts* counts) co
             Floats exit = L::min((L::load(node.bounds[fx]) - ox) * ix, L::splat(c.t));
             exit = L::min((L::load(node.bounds[fy]) - oy) * iy, exit);
             exit = L::min((L::load(node.bounds[fz]) - oz) * iz, exit);
-            unsigned hits = L::bits(entry <= exit);
+            unsigned hits = L::bits_le(entry, exit);
             if (hits) {
                 // Push the hit children, keeping the pushed run sorted far to near so that
                 // the nearest ends on top; then take it.
                 float e[N];
-                std::memcpy(e, &entry, sizeof e);
+                L::store(e, entry);
                 const int base = top;
                 while (hits) {
                     const int l = __builtin_ctz(hits);
