@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "backends/bvh/bvh_common.h"
 #include "backends/bvh/bvh_nodes.h"
 #include "backends/registry.h"
 #include "tests/random_rays.h"
@@ -73,6 +74,56 @@ TEST(Bvh, CountsShrinkWithWidth) {
     }
     EXPECT_GT(nodes[0], nodes[1]);
     EXPECT_GT(nodes[1], nodes[2]);
+}
+
+// Axis-parallel rays make the slab test divide by zero (reciprocal +-inf, -inf for a
+// direction of -0, which must pick the upper plane as near), and a ray lying in a box's
+// face plane gives 0 * inf = NaN: along each sphere's centre line and in the planes of its
+// own box's faces, in all six directions, every width answers as the oracle.
+TEST(Bvh, AxisParallelRaysInBoxFacePlanesMatchTheOracle) {
+    const int level = 4;
+    const auto oracle = test::build_backend("bruteforce", level);
+    const bvh::BuiltFlake flake = bvh::build_flake_bvh(level, BvhBuildSettings{});
+    std::vector<Ray> rays;
+    for (const bvh::LeafSphere& s : flake.by_id) {
+        const BuildBox box = bvh::conservative_box(s, flake.radius);
+        for (int axis = 0; axis < 3; ++axis)
+            for (const double sign : {1.0, -1.0}) {
+                const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+                for (const double along_u :
+                     {double(s.center[u]), double(box.lower[u]), double(box.upper[u])}) {
+                    Ray ray;
+                    ray.origin[axis] = -4.0 * sign;
+                    ray.origin[u] = along_u;
+                    ray.origin[v] = s.center[v];
+                    // -0 across the ray when it runs backwards: its reciprocal is -inf.
+                    ray.direction = glm::dvec3(std::copysign(0.0, sign));
+                    ray.direction[axis] = sign;
+                    rays.push_back(ray);
+                }
+            }
+    }
+    std::vector<Hit> want(rays.size());
+    std::vector<std::uint8_t> want_any(rays.size());
+    oracle->intersect(rays, want);
+    oracle->occluded(rays, want_any);
+    std::size_t hits = 0;
+    for (const Hit& h : want) hits += h.hit();
+    EXPECT_GT(hits, rays.size() / 3);
+    for (const char* key : kKeys) {
+        const auto backend = test::build_backend(key, level);
+        std::vector<Hit> got(rays.size());
+        std::vector<std::uint8_t> got_any(rays.size());
+        backend->intersect(rays, got);
+        backend->occluded(rays, got_any);
+        for (std::size_t i = 0; i < rays.size(); ++i) {
+            ASSERT_EQ(got[i].sphere, want[i].sphere) << key << " ray " << i;
+            if (want[i].hit()) {
+                ASSERT_EQ(got[i].t, want[i].t) << key << " ray " << i;
+            }
+            ASSERT_EQ(got_any[i], want_any[i]) << key << " ray " << i;
+        }
+    }
 }
 
 }  // namespace
