@@ -125,7 +125,7 @@ void Bvh2::walk(const FloatRay& r, Closest& c, TraversalCounts* counts) const {
             const bool h0 = meets_box(pair.child[0], s, r.tnear, c.t, e0);
             const bool h1 = meets_box(pair.child[1], s, r.tnear, c.t, e1);
             if (h0 && h1) {
-                const bool second_first = e1 < e0;
+                const bool second_first = !AnyHit && e1 < e0;  // any hit: in order
                 stack[top] = &pair.child[second_first ? 0 : 1];
                 stack_entry[top++] = second_first ? e0 : e1;
                 node = &pair.child[second_first ? 1 : 0];

@@ -138,7 +138,9 @@ void WideBvh<N>::walk(const FloatRay& r, Closest& c, TraversalCounts* counts) co
             unsigned hits = L::bits_le(entry, exit);
             if (hits) {
                 // Push the hit children, keeping the pushed run sorted far to near so that
-                // the nearest ends on top; then take it.
+                // the nearest ends on top; then take it. Any hit takes them in lane order:
+                // any sphere ends the walk, and skipping the sort measured 10-20% faster
+                // on shadow rays (docs/layouts_bvh.md).
                 float e[N];
                 L::store(e, entry);
                 const int base = top;
@@ -146,7 +148,7 @@ void WideBvh<N>::walk(const FloatRay& r, Closest& c, TraversalCounts* counts) co
                     const int l = __builtin_ctz(hits);
                     hits &= hits - 1;
                     int k = top++;
-                    for (; k > base && stack_entry[k - 1] < e[l]; --k) {
+                    for (; !AnyHit && k > base && stack_entry[k - 1] < e[l]; --k) {
                         stack[k] = stack[k - 1];
                         stack_entry[k] = stack_entry[k - 1];
                     }
