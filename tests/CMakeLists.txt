@@ -8,6 +8,7 @@ set(SPHEREFLAKE_REFERENCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_executable(sphereflake_test
     bench_smoke_test.cpp
+    bvh_test.cpp
     camera_test.cpp
     cli_runner.cpp
     cli_test.cpp

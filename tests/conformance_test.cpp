@@ -101,6 +101,9 @@ std::vector<ConformanceCase> conformance_cases() {
     // flake-wide's walks at every ISA this machine runs (the default spec covers the widest).
     for (const std::string& spec : test::flake_wide_specs())
         for (int level = 1; level <= 5; ++level) cases.push_back({spec, level});
+    // The bvh layouts' extremes of leaf size: one sphere a leaf, and sixteen.
+    for (const char* spec : {"bvh2:leaf=1", "bvh4:leaf=16,cost=8", "bvh8:leaf=16,cost=4"})
+        cases.push_back({spec, 5});
     return cases;
 }
 
