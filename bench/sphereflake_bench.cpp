@@ -188,11 +188,16 @@ benchmark::internal::Benchmark* with_spread(benchmark::internal::Benchmark* b) {
         });
 }
 
-/// Every registry key, then flake-wide with each walk forced and at each narrower ISA this
-/// CPU runs: the rows docs/layouts.md compares the walks and ISAs with.
+/// --variants: also flake-wide with each walk forced and at each narrower ISA this CPU runs
+/// (the rows docs/layouts.md compares walks and ISAs with). Off by default: they double the
+/// suite's time.
+bool g_variants = false;
+
+/// Every registry key (and, with --variants, the flake-wide variants).
 std::vector<std::string> bench_specs() {
     std::vector<std::string> specs;
     for (const BackendInfo& info : backend_registry()) specs.push_back(info.key);
+    if (!g_variants) return specs;
     specs.push_back("flake-wide:walk=single");
     specs.push_back("flake-wide:walk=packet");
     for (Isa isa : {Isa::kAvx2, Isa::kSse2})
@@ -230,6 +235,9 @@ void register_benchmarks() {
                             trace_benchmark, key, level, kind, threads))
                         ->Unit(benchmark::kMillisecond)
                         ->UseRealTime()
+                        // 5 repetitions of at least 0.1 s: the spread comes from the
+                        // repetitions, and small levels do not take minutes.
+                        ->MinTime(0.1)
                         ->Repetitions(kTraceRepetitions);
         }
     }
@@ -257,11 +265,17 @@ int main(int argc, char** argv) {
             sb::g_image = *side;
             continue;
         }
+        if (arg == "--variants") {
+            sb::g_variants = true;
+            continue;
+        }
         if (arg == "--help" || arg == "-h")
             std::printf(
-                "sphereflake_bench [--image=N] [Google Benchmark flags]\n"
+                "sphereflake_bench [--image=N] [--variants] [Google Benchmark flags]\n"
                 "  --image=N   side of the primary view, %d to %d (default 1024, 4 spp);\n"
-                "              random rays are N^2. Recorded in the JSON context.\n\n",
+                "              random rays are N^2. Recorded in the JSON context.\n"
+                "  --variants  also flake-wide with each walk forced and at each narrower\n"
+                "              ISA this CPU runs.\n\n",
                 sb::kMinImage, sb::kMaxImage);
         listing |= arg.rfind("--benchmark_list_tests", 0) == 0 &&
                    arg != "--benchmark_list_tests=false";
