@@ -12,6 +12,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(SPHEREFLAKE_NATIVE "Compile for this machine's CPU (-march=native); exactness is kept" OFF)
 option(SPHEREFLAKE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SPHEREFLAKE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (tools/sanitize)" OFF)
 
 find_package(glm REQUIRED)
 find_package(TBB REQUIRED)
@@ -40,6 +41,13 @@ target_compile_options(sphereflake_flags INTERFACE
     $<$<BOOL:${SPHEREFLAKE_NATIVE}>:-march=native>)
 target_compile_definitions(sphereflake_flags INTERFACE
     GLM_FORCE_XYZW_ONLY GLM_FORCE_CTOR_INIT)
+if(SPHEREFLAKE_SANITIZE)
+    # Every error stops the program, so a test that trips a sanitizer fails.
+    set(sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=all
+        -fno-omit-frame-pointer)
+    target_compile_options(sphereflake_flags INTERFACE ${sanitize_flags})
+    target_link_options(sphereflake_flags INTERFACE ${sanitize_flags})
+endif()
 
 add_subdirectory(core)
 add_subdirectory(backends)

@@ -2,6 +2,7 @@
 // The subcommands. Each returns an exit code or throws UsageError / RuntimeFailure.
 
 #include <string>
+#include <vector>
 
 #include "cli/options.h"
 #include "core/image_compare.h"
@@ -10,9 +11,11 @@ namespace sphereflake::cli {
 
 struct CompareOptions {
     RenderOptions render;
-    std::string backends;  ///< comma-separated specs; empty: every backend that fits
+    std::string backends;            ///< comma-separated keys (no options)
+    std::vector<std::string> specs;  ///< --backend KEY[:options], repeatable
     std::string out_dir = "compare";
     Tolerance tolerance;
+    bool tolerance_given = false;  ///< --fail or --fail-percent: overrides the registry
     std::string json_path;
     bool quiet = false;
 };
@@ -20,7 +23,8 @@ struct CompareOptions {
 struct DiffOptions {
     std::string a, b;
     Tolerance tolerance;
-    std::string difference_png;
+    std::string difference;          ///< -o: the difference picture, format by extension
+    bool only_if_different = false;  ///< --od: write it only when the images differ
 };
 
 int run_render(RenderOptions& options);

@@ -1,7 +1,6 @@
-// sphereflake compare / diff: the same view through several backends, or two image files,
-// compared pixel by pixel.
+// sphereflake compare: the same view through several backends, compared pixel by pixel with
+// the first, each against its own tolerance.
 
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -12,6 +11,8 @@
 #include "backends/registry.h"
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
+#include "cli/format.h"
+#include "cli/progress.h"
 #include "cli/render_job.h"
 #include "core/atomic_file.h"
 #include "core/image_io.h"
@@ -30,20 +31,36 @@ std::string file_stem(const std::string& spec) {
     return stem;
 }
 
+void check_spec(const std::string& flag, const std::string& spec, int level) {
+    if (const std::string error = check_backend_spec(spec); !error.empty())
+        throw UsageError(flag + ": " + error);
+    if (level > find_backend(spec)->max_level)
+        throw UsageError(flag + ": '" + spec + "' takes levels 1 to " +
+                         std::to_string(find_backend(spec)->max_level));
+}
+
+/// --backends keys (a comma list, so no options: their own commas would split them), then
+/// every --backend spec, in order; without either, every backend that fits.
 std::vector<std::string> chosen_backends(const CompareOptions& o) {
     std::vector<std::string> specs;
+    const auto add = [&](const std::string& flag, const std::string& spec) {
+        check_spec(flag, spec, o.render.level);
+        for (const std::string& s : specs)
+            if (s == spec) throw UsageError(flag + ": '" + spec + "' is named twice");
+        specs.push_back(spec);
+    };
     if (!o.backends.empty()) {
         std::istringstream list(o.backends);
-        for (std::string spec; std::getline(list, spec, ',');) {
-            if (const std::string error = check_backend_spec(spec); !error.empty())
-                throw UsageError("--backends: " + error);
-            if (o.render.level > find_backend(spec)->max_level)
-                throw UsageError("--backends: '" + spec + "' takes levels 1 to " +
-                                 std::to_string(find_backend(spec)->max_level));
-            specs.push_back(spec);
+        for (std::string key; std::getline(list, key, ',');) {
+            if (key.find(':') != std::string::npos)
+                throw UsageError("--backends: '" + key +
+                                 "' has options; give a backend with options as --backend "
+                                 "KEY:OPTIONS (repeatable)");
+            add("--backends", key);
         }
-        return specs;
     }
+    for (const std::string& spec : o.specs) add("--backend", spec);
+    if (!specs.empty()) return specs;
     for (const BackendInfo& info : backend_registry())
         if (o.render.level <= info.max_level &&
             fits_in_memory(info, o.render.level, o.render.view))
@@ -51,32 +68,62 @@ std::vector<std::string> chosen_backends(const CompareOptions& o) {
     return specs;
 }
 
+/// One backend's part of the run: its tolerance against the reference and its files.
 struct Row {
     std::string backend;
+    Tolerance tolerance;
+    std::string tolerance_source;  ///< "options" or "registry"
+    std::string picture, difference_png, difference_exr;
     BuildStats build;
     RenderStats render;
     ImageDifference difference;
+    Verdict verdict = Verdict::kPass;
 };
 
-std::string psnr_text(double psnr) {
-    if (std::isinf(psnr)) return "inf";
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f", psnr);
-    return text;
+/// The registry's measured tolerance where the reference is the default backend and
+/// --fail/--fail-percent were not given; otherwise the options'.
+void choose_tolerance(const CompareOptions& o, const std::string& reference, Row& row) {
+    row.tolerance = o.tolerance;
+    row.tolerance_source = "options";
+    const BackendInfo* info = find_backend(row.backend);
+    if (o.tolerance_given || reference != kDefaultBackend || !info->tolerance_vs_default)
+        return;
+    row.tolerance.fail = info->tolerance_vs_default->fail;
+    row.tolerance.fail_percent = info->tolerance_vs_default->fail_percent;
+    row.tolerance_source = "registry";
+}
+
+std::string tolerance_text(const Tolerance& t) {
+    return format_number(t.fail) + "/" + format_number(t.fail_percent) + "%";
+}
+
+void print_tolerance_line(const CompareOptions& o, const std::vector<Row>& rows) {
+    std::string line = "tolerance against " + rows.front().backend + ": a pixel fails above " +
+                       format_number(o.tolerance.fail) + ", at most " +
+                       format_number(o.tolerance.fail_percent) + "% of pixels may fail (" +
+                       (o.tolerance_given ? "--fail, --fail-percent" : "default") + ")";
+    std::string registry;
+    for (const Row& r : rows)
+        if (r.tolerance_source == "registry")
+            registry +=
+                (registry.empty() ? "" : ", ") + r.backend + " " + tolerance_text(r.tolerance);
+    if (!registry.empty()) line += "; measured, from the registry: " + registry;
+    std::printf("%s\n", line.c_str());
 }
 
 void print_table(const std::vector<Row>& rows) {
-    std::printf("%-28s %8s %8s %8s %8s %6s %10s %8s %8s %6s\n", "backend", "build s",
+    std::printf("%-28s %8s %8s %8s %8s %6s %10s %8s %8s %6s %12s %s\n", "backend", "build s",
                 "render s", "Mrays/s", "MiB", "B/sph", "differing", "% over T", "max diff",
-                "PSNR");
+                "PSNR", "tolerance", "result");
     for (const Row& r : rows)
-        std::printf("%-28s %8.3f %8.3f %8.2f %8.1f %6.1f %10llu %8.4f %8.4f %6s\n",
+        std::printf("%-28s %8.3f %8.3f %8.2f %8.1f %6.1f %10llu %8.4f %8.4f %6s %12s %s\n",
                     r.backend.c_str(), r.build.build_seconds, r.render.render_seconds,
                     r.render.mrays_per_second(), double(r.build.memory_bytes) / (1 << 20),
                     double(r.build.memory_bytes) / double(r.build.sphere_count),
                     static_cast<unsigned long long>(r.difference.differing),
                     r.difference.failing_percent(), r.difference.max_difference,
-                    psnr_text(r.difference.psnr).c_str());
+                    format_psnr(r.difference.psnr).c_str(), tolerance_text(r.tolerance).c_str(),
+                    verdict_name(r.verdict));
 }
 
 nlohmann::ordered_json table_json(const CompareOptions& o, const std::vector<Row>& rows) {
@@ -96,9 +143,16 @@ nlohmann::ordered_json table_json(const CompareOptions& o, const std::vector<Row
             {"differing_pixels", r.difference.differing},
             {"failing_percent", r.difference.failing_percent()},
             {"max_difference", r.difference.max_difference},
+            {"mean_error", r.difference.mean_error},
+            {"rms_error", r.difference.rms_error},
             {"psnr", std::isinf(r.difference.psnr) ? nlohmann::json(nullptr)
                                                    : nlohmann::json(r.difference.psnr)},
-            {"within", r.difference.within(o.tolerance)},
+            {"tolerance",
+             {{"fail", r.tolerance.fail},
+              {"fail_percent", r.tolerance.fail_percent},
+              {"source", r.tolerance_source}}},
+            {"result", verdict_name(r.verdict)},
+            {"within", r.verdict != Verdict::kFail},
         });
     return out;
 }
@@ -107,7 +161,26 @@ void prepare_out_dir(const std::string& dir) {
     std::error_code error;
     fs::create_directories(dir, error);
     if (error || !fs::is_directory(dir))
-        throw UsageError("--out-dir: cannot create directory '" + dir + "'");
+        throw UsageError("--out-dir: cannot create directory '" + dir + "'" +
+                         (error ? ": " + error.message() : ""));
+}
+
+/// Renders one row's backend; the structure is freed before the next backend is built.
+Image render_row(const CompareOptions& o, Row& row, TerminalProgress& progress,
+                 const std::string& position) {
+    const std::string name = position + " " + row.backend;
+    progress.stage(name + ": building level " + std::to_string(o.render.level));
+    std::unique_ptr<Backend> backend = create_backend(row.backend);
+    backend->build(o.render.level);
+    progress.stage(name);
+    RenderResult result =
+        progress.active()
+            ? render(*backend, o.render.view,
+                     [&](auto done, auto total) { progress.rendered(done, total); })
+            : render(*backend, o.render.view);
+    row.build = backend->stats();
+    row.render = result.stats;
+    return std::move(result.image);
 }
 
 }  // namespace
@@ -116,76 +189,59 @@ int run_compare(CompareOptions& o) {
     finish_render_options(o.render);
     const std::vector<std::string> specs = chosen_backends(o);
     if (specs.empty()) throw UsageError("--backends: no backend can take this level");
+
+    // Every file the run may write is checked, and its temporary created, before anything
+    // is built; all are renamed into place only after the last backend was compared.
+    OutputFiles files;
+    if (!o.json_path.empty()) files.add("--json", o.json_path);
     prepare_out_dir(o.out_dir);
+    std::vector<Row> rows;
+    for (const std::string& spec : specs) {
+        Row row;
+        row.backend = spec;
+        choose_tolerance(o, specs.front(), row);
+        const fs::path stem = fs::path(o.out_dir) / file_stem(spec);
+        row.picture = stem.string() + ".png";
+        files.add("--out-dir", row.picture);
+        if (!rows.empty()) {  // the reference is compared with itself: no difference
+            row.difference_png = stem.string() + "-diff.png";
+            row.difference_exr = stem.string() + "-diff.exr";
+            files.add("--out-dir", row.difference_png);
+            files.add("--out-dir", row.difference_exr);
+        }
+        rows.push_back(row);
+    }
     for (const std::string& spec : specs)
         check_memory(*find_backend(spec), o.render.level, o.render.view);
 
     const int threads = thread_count(o.render.threads);
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                               static_cast<std::size_t>(threads));
-    std::vector<Row> rows;
+    TerminalProgress progress;
     Image reference;
     bool all_within = true;
-    for (const std::string& spec : specs) {
-        Row row{spec, {}, {}, {}};
-        Image image;
-        {
-            std::unique_ptr<Backend> backend = create_backend(spec);
-            backend->build(o.render.level);
-            RenderResult result = render(*backend, o.render.view);
-            row.build = backend->stats();
-            row.render = result.stats;
-            image = std::move(result.image);
-        }  // the structure is freed before the next backend is built
-        const fs::path dir(o.out_dir);
-        try {
-            write_image(image, (dir / (file_stem(spec) + ".png")).string());
-            if (rows.empty()) reference = image;  // the first backend is the reference
-            row.difference = compare_images(reference, image, o.tolerance);
-            if (row.difference.differing > 0)
-                write_difference_pictures(reference, image,
-                                          (dir / (file_stem(spec) + "-diff.png")).string(),
-                                          (dir / (file_stem(spec) + "-diff.exr")).string());
-        } catch (const std::exception& e) {
-            throw RuntimeFailure(e.what());
-        }
-        all_within = all_within && row.difference.within(o.tolerance);
-        rows.push_back(row);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        Row& row = rows[i];
+        const Image image =
+            render_row(o, row, progress,
+                       "[" + std::to_string(i + 1) + "/" + std::to_string(rows.size()) + "]");
+        write_image(files, image, row.picture);
+        if (i == 0) reference = image;
+        row.difference = compare_images(reference, image, row.tolerance);
+        row.verdict = row.difference.verdict(row.tolerance);
+        if (row.difference.differing > 0)
+            write_difference_pictures(files, reference, image, row.difference_png,
+                                      row.difference_exr);
+        all_within = all_within && row.verdict != Verdict::kFail;
     }
-    if (!o.quiet) print_table(rows);
-    if (!o.json_path.empty()) {
-        try {
-            replace_file_with_text(o.json_path, table_json(o, rows).dump(2) + "\n");
-        } catch (const std::exception& e) {
-            throw RuntimeFailure(e.what());
-        }
+    progress.clear();
+    if (!o.json_path.empty()) files.write_text(o.json_path, table_json(o, rows).dump(2) + "\n");
+    files.commit();
+    if (!o.quiet) {
+        print_tolerance_line(o, rows);
+        print_table(rows);
     }
     return all_within ? kExitOk : kExitDifferent;
-}
-
-int run_diff(DiffOptions& o) {
-    if (!o.difference_png.empty()) {
-        try {
-            check_image_path(o.difference_png);
-        } catch (const ImageFileError& e) {
-            throw UsageError(std::string("-o: ") + e.what());
-        }
-    }
-    ImageDifference d;
-    try {
-        d = compare_files(
-            o.a, o.b, o.tolerance,
-            o.difference_png.empty() ? std::nullopt : std::optional(o.difference_png));
-    } catch (const std::exception& e) {
-        throw RuntimeFailure(e.what());
-    }
-    std::printf(
-        "%s vs %s: %llu of %llu pixels differ, %.4f%% over %g, max difference %.4f, "
-        "PSNR %s: %s\n",
-        o.a.c_str(), o.b.c_str(), static_cast<unsigned long long>(d.differing),
-        static_cast<unsigned long long>(d.pixels), d.failing_percent(), o.tolerance.fail,
-        d.max_difference, psnr_text(d.psnr).c_str(), d.within(o.tolerance) ? "PASS" : "FAIL");
-    return d.within(o.tolerance) ? kExitOk : kExitDifferent;
 }
 
 }  // namespace sphereflake::cli

@@ -1,5 +1,6 @@
 #include "cli/format.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace sphereflake::cli {
@@ -21,6 +22,19 @@ std::string format_bytes(std::uint64_t bytes) {
     }
     char text[32];
     std::snprintf(text, sizeof text, unit == 0 ? "%.0f %s" : "%.1f %s", value, kUnits[unit]);
+    return text;
+}
+
+std::string format_psnr(double psnr) {
+    if (std::isinf(psnr)) return "inf";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", psnr);
+    return text;
+}
+
+std::string format_number(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
     return text;
 }
 

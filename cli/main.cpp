@@ -8,6 +8,8 @@
 
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
+#include "core/atomic_file.h"
+#include "core/temporary_registry.h"
 #include "sphereflake_version.h"
 
 namespace {
@@ -22,6 +24,7 @@ int fail(int code, const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    sphereflake::remove_temporaries_on_signals();
     CLI::App app("sphereflake " SPHEREFLAKE_VERSION
                  ": render the classic sphereflake with interchangeable backends",
                  "sphereflake");
@@ -37,7 +40,10 @@ int main(int argc, char** argv) {
         "compare", "Render one view with several backends; compare pixels and speed");
     add_view_options(*compare_cmd, compare.render);
     compare_cmd->add_option("--backends", compare.backends,
-                            "Comma-separated backend specs (default: all that fit)");
+                            "Comma-separated backend keys (default: all that fit)");
+    compare_cmd->add_option("--backend", compare.specs,
+                            "A backend with options, KEY[:options]; repeatable, after "
+                            "--backends");
     compare_cmd->add_option("--out-dir", compare.out_dir, "Folder for pictures and differences")
         ->capture_default_str();
     add_tolerance_options(*compare_cmd, compare.tolerance);
@@ -50,7 +56,10 @@ int main(int argc, char** argv) {
     diff_cmd->add_option("A", diff.a, "First image (e.g. the golden one)")->required();
     diff_cmd->add_option("B", diff.b, "Second image")->required();
     add_tolerance_options(*diff_cmd, diff.tolerance);
-    diff_cmd->add_option("-o,--output", diff.difference_png, "Write the difference picture");
+    diff_cmd->add_option("-o,--output", diff.difference,
+                         "Write the difference: .exr float, .png/.tif false colour");
+    diff_cmd->add_flag("--od", diff.only_if_different,
+                       "Write -o only when the images differ (idiff's --od)");
 
     CLI::App* backends_cmd = app.add_subcommand("backends", "List backend keys");
 
@@ -71,6 +80,8 @@ int main(int argc, char** argv) {
         return fail(kExitUsage, std::string(e.what()) + " (see 'sphereflake --help')");
     }
 
+    compare.tolerance_given =
+        compare_cmd->count("--fail") > 0 || compare_cmd->count("--fail-percent") > 0;
     try {
         if (render_cmd->parsed()) return run_render(render);
         if (compare_cmd->parsed()) return run_compare(compare);
@@ -78,6 +89,8 @@ int main(int argc, char** argv) {
         if (backends_cmd->parsed()) return run_backends();
         if (info_cmd->parsed()) return run_info(info_level);
     } catch (const UsageError& e) {
+        return fail(kExitUsage, e.what());
+    } catch (const sphereflake::OutputTargetError& e) {
         return fail(kExitUsage, e.what());
     } catch (const RuntimeFailure& e) {
         return fail(kExitRuntime, e.what());

@@ -1,6 +1,9 @@
 #include "cli/options.h"
 
 #include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <optional>
 
 #include "backends/registry.h"
@@ -27,6 +30,24 @@ CLI::Validator whole_number_in(long long low, long long high, const std::string&
             if (value && *value >= low && *value <= high) return "";
             return "must be a whole number from " + std::to_string(low) + " to " +
                    std::to_string(high) + extra + ", got '" + text + "'";
+        },
+        "");
+}
+
+/// A CLI11 check for a finite decimal number in [low, high]: NaN, infinities and negative
+/// values are refused (CLI11's Range lets NaN through, since every comparison with it is
+/// false).
+CLI::Validator finite_number_in(double low, double high) {
+    return CLI::Validator(
+        [=](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double value = text.empty() ? NAN : std::strtod(text.c_str(), &end);
+            if (end == text.c_str() + text.size() && std::isfinite(value) && value >= low &&
+                value <= high)
+                return "";
+            char range[64];
+            std::snprintf(range, sizeof range, "%g to %g", low, high);
+            return "must be a number from " + std::string(range) + ", got '" + text + "'";
         },
         "");
 }
@@ -89,14 +110,29 @@ void parse_size(const std::string& text, View& view) {
 void add_tolerance_options(CLI::App& command, Tolerance& t) {
     command
         .add_option("--fail", t.fail,
-                    "A pixel fails when it differs by more than this fraction of full scale")
-        ->check(CLI::Range(0.0, 1.0))
+                    "A pixel fails when a channel differs by more than this fraction of "
+                    "full scale")
+        ->check(finite_number_in(0.0, 1.0))
         ->capture_default_str();
     command
         .add_option("--fail-percent", t.fail_percent,
                     "Share of failing pixels allowed, in percent")
-        ->check(CLI::Range(0.0, 100.0))
+        ->check(finite_number_in(0.0, 100.0))
         ->capture_default_str();
+    command
+        .add_option("--warn", t.warn,
+                    "A pixel warns when a channel differs by more than this (idiff's tier)")
+        ->check(finite_number_in(0.0, 1.0))
+        ->capture_default_str();
+    command
+        .add_option("--warn-percent", t.warn_percent,
+                    "Share of warning pixels allowed before WARNING, in percent")
+        ->check(finite_number_in(0.0, 100.0))
+        ->capture_default_str();
+    command
+        .add_option("--hard-fail", t.hard_fail,
+                    "Fail when any channel of any pixel differs by more than this")
+        ->check(finite_number_in(0.0, 1e30));
 }
 
 void finish_render_options(RenderOptions& o) {

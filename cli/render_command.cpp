@@ -1,12 +1,8 @@
 // sphereflake render: build one backend, render the default view, write the picture.
 
 #include <sys/resource.h>
-#include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <mutex>
 
 #include <tbb/global_control.h>
 #include <nlohmann/json.hpp>
@@ -15,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "cli/format.h"
+#include "cli/progress.h"
 #include "cli/render_job.h"
 #include "core/atomic_file.h"
 #include "core/image_io.h"
@@ -22,35 +19,6 @@
 
 namespace sphereflake::cli {
 namespace {
-
-namespace fs = std::filesystem;
-
-/// Rewrites one stderr line at most ten times a second; only used when stderr is a terminal.
-class TerminalProgress {
-  public:
-    void operator()(std::uint64_t done, std::uint64_t total) {
-        std::lock_guard lock(mutex_);
-        const auto now = std::chrono::steady_clock::now();
-        if (done < total && now - last_ < std::chrono::milliseconds(100)) return;
-        last_ = now;
-        std::fprintf(stderr, "\rrendering %5.1f%%", 100.0 * double(done) / double(total));
-        if (done == total) std::fprintf(stderr, "\r                \r");
-    }
-
-  private:
-    std::mutex mutex_;
-    std::chrono::steady_clock::time_point last_{};
-};
-
-void check_stats_path(const std::string& path) {
-    const fs::path parent = fs::path(path).parent_path();
-    const fs::path dir = parent.empty() ? fs::path(".") : parent;
-    std::error_code error;
-    if (fs::is_directory(path, error) || !fs::is_directory(dir, error) ||
-        ::access(dir.c_str(), W_OK) != 0)
-        throw UsageError("--stats: cannot write '" + path +
-                         "': it must be a file in an existing, writable directory");
-}
 
 std::uint64_t peak_rss_bytes() {
     rusage usage{};
@@ -103,36 +71,40 @@ void print_summary(const RenderOptions& o, int threads, const BuildStats& build,
 
 int run_render(RenderOptions& o) {
     finish_render_options(o);
+    // Every output is checked, and its temporary created, before anything is built.
+    OutputFiles files;
     try {
         check_image_path(o.output);
     } catch (const ImageFileError& e) {
         throw UsageError(std::string("-o: ") + e.what());
     }
-    if (!o.stats_path.empty()) check_stats_path(o.stats_path);
+    files.add("-o", o.output);
+    if (!o.stats_path.empty()) files.add("--stats", o.stats_path);
     check_memory(*find_backend(o.backend), o.level, o.view);
 
     const int threads = thread_count(o.threads);
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
                               static_cast<std::size_t>(threads));
 
+    TerminalProgress progress;
+    progress.stage(o.backend + ": building level " + std::to_string(o.level));
     std::unique_ptr<Backend> backend = create_backend(o.backend);
     backend->build(o.level);
-
-    TerminalProgress progress;
+    progress.stage(o.backend);
     const RenderResult result =
-        ::isatty(STDERR_FILENO)
-            ? render(*backend, o.view, [&](auto done, auto total) { progress(done, total); })
+        progress.active()
+            ? render(*backend, o.view,
+                     [&](auto done, auto total) { progress.rendered(done, total); })
             : render(*backend, o.view);
+    progress.stage(o.backend + ": writing " + o.output);
 
-    try {
-        write_image(result.image, o.output);
-        if (!o.stats_path.empty())
-            replace_file_with_text(
-                o.stats_path,
-                stats_json(o, threads, backend->stats(), result.stats).dump(2) + "\n");
-    } catch (const std::exception& e) {
-        throw RuntimeFailure(e.what());
-    }
+    // Both files are written and checked before either replaces anything.
+    write_image(files, result.image, o.output);
+    if (!o.stats_path.empty())
+        files.write_text(o.stats_path,
+                         stats_json(o, threads, backend->stats(), result.stats).dump(2) + "\n");
+    files.commit();
+    progress.clear();
     if (!o.quiet) print_summary(o, threads, backend->stats(), result.stats);
     return kExitOk;
 }

@@ -1,5 +1,7 @@
 add_library(sphereflake_core STATIC
     atomic_file.cpp
+    captured_stderr.cpp
+    temporary_registry.cpp
     backend.cpp
     camera.cpp
     flake.cpp

@@ -1,54 +1,255 @@
 #include "core/atomic_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <stdexcept>
+#include <set>
 #include <system_error>
+
+#include "core/temporary_registry.h"
 
 namespace sphereflake {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// Removes a temporary file unless it was renamed into place.
-struct TemporaryFile {
-    fs::path path;
-    bool kept = false;
-    ~TemporaryFile() {
-        std::error_code ignored;
-        if (!kept) fs::remove(path, ignored);
-    }
-};
+std::string in_quotes(const std::string& path) {
+    return "'" + path + "'";
+}
 
-fs::path temporary_beside(const fs::path& target) {
-    static std::atomic<unsigned> counter{0};
-    const std::string unique = std::to_string(::getpid()) + "-" + std::to_string(counter++);
-    return target.parent_path() /
-           ("." + target.stem().string() + ".tmp" + unique + target.extension().string());
+std::string reason(int error) {
+    return std::strerror(error);
+}
+
+std::string directory_of(const std::string& path) {
+    const fs::path parent = fs::path(path).parent_path();
+    return parent.empty() ? "." : parent.string();
+}
+
+const char* kind_of(mode_t mode) {
+    if (S_ISDIR(mode)) return "a directory";
+    if (S_ISCHR(mode)) return "a character device";
+    if (S_ISBLK(mode)) return "a block device";
+    if (S_ISFIFO(mode)) return "a FIFO";
+    if (S_ISSOCK(mode)) return "a socket";
+    if (S_ISLNK(mode)) return "a symbolic link";
+    return "not a regular file";
+}
+
+std::string name_length_problem(const std::string& path, const std::string& dir) {
+    const std::string name = fs::path(path).filename().string();
+    const long limit = ::pathconf(dir.c_str(), _PC_NAME_MAX);
+    if (limit > 0 && name.size() > static_cast<std::size_t>(limit))
+        return "cannot write " + in_quotes(path) + ": the file name has " +
+               std::to_string(name.size()) + " bytes, the file system allows " +
+               std::to_string(limit);
+    return "";
+}
+
+/// The same file under two names: equal once made absolute and resolved, or one inode.
+bool same_target(const std::string& a, const std::string& b) {
+    std::error_code ea, eb;
+    const fs::path ca = fs::weakly_canonical(fs::absolute(a), ea),
+                   cb = fs::weakly_canonical(fs::absolute(b), eb);
+    if (!ea && !eb && ca == cb) return true;
+    std::error_code ee;
+    return fs::equivalent(a, b, ee) && !ee;
+}
+
+/// Flushes `path` to the disk and returns its size; throws the reason.
+off_t sync_file(const std::string& path, int flags) {
+    const int fd = ::open(path.c_str(), flags | O_CLOEXEC);
+    if (fd < 0) throw std::runtime_error(reason(errno));
+    struct stat st {};
+    const bool ok = ::fsync(fd) == 0 && ::fstat(fd, &st) == 0;
+    const int error = errno;
+    if (::close(fd) != 0 || !ok) throw std::runtime_error(reason(ok ? errno : error));
+    return st.st_size;
+}
+
+void sync_directory(const std::string& dir) {
+    const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0)
+        throw OutputWriteError("cannot sync directory " + in_quotes(dir) + ": " +
+                               reason(errno));
+    // Some file systems cannot sync a directory (EINVAL); the rename stands there anyway.
+    const bool ok = ::fsync(fd) == 0 || errno == EINVAL;
+    const int error = errno;
+    ::close(fd);
+    if (!ok)
+        throw OutputWriteError("cannot sync directory " + in_quotes(dir) + ": " +
+                               reason(error));
+}
+
+void write_all(int fd, const std::string& text) {
+    std::size_t done = 0;
+    while (done < text.size()) {
+        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) throw std::runtime_error(n < 0 ? reason(errno) : "short write");
+        done += static_cast<std::size_t>(n);
+    }
 }
 
 }  // namespace
 
-void replace_file(const std::string& target,
-                  const std::function<void(const std::string& temporary)>& write) {
-    TemporaryFile temporary{temporary_beside(target)};
-    write(temporary.path.string());
-    std::error_code error;
-    fs::rename(temporary.path, target, error);
-    if (error) throw std::runtime_error("cannot write '" + target + "': " + error.message());
-    temporary.kept = true;
+std::string output_target_problem(const std::string& path) {
+    if (path.empty()) return "the path is empty";
+    const std::string name = fs::path(path).filename().string();
+    if (name.empty() || name == "." || name == "..")
+        return in_quotes(path) + " names a directory, not a file";
+    const std::string dir = directory_of(path);
+    struct stat st {};
+    if (::lstat(path.c_str(), &st) == 0) {
+        if (S_ISLNK(st.st_mode))
+            return in_quotes(path) +
+                   " is a symbolic link; outputs are not written through links, name the "
+                   "file it points to";
+        if (!S_ISREG(st.st_mode))
+            return in_quotes(path) + " is " + kind_of(st.st_mode) + ", not a regular file";
+        if ((st.st_mode & 0222) == 0 || ::access(path.c_str(), W_OK) != 0)
+            return in_quotes(path) + " is read-only";
+    } else if (errno == ENAMETOOLONG) {
+        const std::string problem = name_length_problem(path, dir);
+        return problem.empty() ? "cannot write " + in_quotes(path) + ": " + reason(ENAMETOOLONG)
+                               : problem;
+    } else if (errno != ENOENT) {
+        return "cannot write " + in_quotes(path) + ": " + reason(errno);
+    }
+    struct stat ds {};
+    if (::stat(dir.c_str(), &ds) != 0)
+        return "cannot write " + in_quotes(path) + ": directory " + in_quotes(dir) +
+               (errno == ENOENT ? " does not exist" : ": " + reason(errno));
+    if (!S_ISDIR(ds.st_mode))
+        return "cannot write " + in_quotes(path) + ": " + in_quotes(dir) +
+               " is not a directory";
+    if (::access(dir.c_str(), W_OK | X_OK) != 0)
+        return "cannot write " + in_quotes(path) + ": directory " + in_quotes(dir) +
+               " is not writable";
+    return name_length_problem(path, dir);
 }
 
-void replace_file_with_text(const std::string& target, const std::string& content) {
-    replace_file(target, [&](const std::string& temporary) {
-        std::ofstream out(temporary, std::ios::binary);
-        out << content;
-        out.close();
-        if (!out) throw std::runtime_error("cannot write '" + target + "'");
-    });
+std::string temporary_name_for(const std::string& target) {
+    static std::atomic<unsigned> counter{0};
+    const fs::path path(target);
+    const std::string name = path.filename().string();
+    // A prefix of the name, cut before a UTF-8 continuation byte, says whose file it is.
+    std::size_t keep = std::min<std::size_t>(name.size(), 24);
+    while (keep > 0 && keep < name.size() && (name[keep] & 0xC0) == 0x80) --keep;
+    std::string ext = path.extension().string();
+    if (ext.size() > 8) ext.clear();
+    const std::string temporary = "." + name.substr(0, keep) + ".tmp" +
+                                  std::to_string(::getpid()) + "-" + std::to_string(counter++) +
+                                  ext;
+    return (path.parent_path() / temporary).string();
+}
+
+OutputFiles::~OutputFiles() {
+    for (Entry& e : entries_) {
+        if (e.temporary.empty()) continue;
+        ::unlink(e.temporary.c_str());
+        forget_temporary(e.slot);
+    }
+}
+
+void OutputFiles::add(const std::string& flag, const std::string& path) {
+    if (const std::string problem = output_target_problem(path); !problem.empty())
+        throw OutputTargetError(flag + ": " + problem);
+    for (const Entry& e : entries_)
+        if (same_target(e.target, path))
+            throw OutputTargetError(flag + ": " + in_quotes(path) + " is also the file of " +
+                                    e.flag + " (" + in_quotes(e.target) +
+                                    "); name a different file for each output");
+    Entry e{flag, path, temporary_name_for(path)};
+    try {
+        e.slot = register_temporary(e.temporary);
+    } catch (const std::exception& ex) {
+        throw OutputTargetError(flag + ": " + ex.what());
+    }
+    const int fd = ::open(e.temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) {
+        const int error = errno;
+        forget_temporary(e.slot);
+        throw OutputTargetError(flag + ": cannot write " + in_quotes(path) +
+                                ": cannot create a file in " + in_quotes(directory_of(path)) +
+                                ": " + reason(error));
+    }
+    ::close(fd);
+    entries_.push_back(std::move(e));
+}
+
+OutputFiles::Entry& OutputFiles::entry(const std::string& path) {
+    for (Entry& e : entries_)
+        if (e.target == path) return e;
+    throw std::logic_error("OutputFiles: " + in_quotes(path) + " was not added");
+}
+
+void OutputFiles::write(const std::string& path, const Writer& write, const Writer& verify) {
+    Entry& e = entry(path);
+    try {
+        write(e.temporary);
+        if (sync_file(e.temporary, O_RDONLY) == 0)
+            throw std::runtime_error("nothing was written (is the disk full?)");
+        if (verify) verify(e.temporary);
+    } catch (const std::exception& ex) {
+        throw OutputWriteError("cannot write " + in_quotes(path) + ": " + ex.what());
+    }
+    e.written = true;
+}
+
+void OutputFiles::write_text(const std::string& path, const std::string& text) {
+    write(
+        path,
+        [&](const std::string& temporary) {
+            const int fd = ::open(temporary.c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+            if (fd < 0) throw std::runtime_error(reason(errno));
+            try {
+                write_all(fd, text);
+            } catch (...) {
+                ::close(fd);
+                throw;
+            }
+            if (::close(fd) != 0) throw std::runtime_error(reason(errno));
+        },
+        [&](const std::string& temporary) {
+            std::error_code error;
+            if (fs::file_size(temporary, error) != text.size() || error)
+                throw std::runtime_error("the file on disk is shorter than what was written");
+        });
+}
+
+void OutputFiles::commit() {
+    std::set<std::string> directories;
+    for (Entry& e : entries_) {
+        if (!e.written) continue;
+        if (::rename(e.temporary.c_str(), e.target.c_str()) != 0)
+            throw OutputWriteError("cannot write " + in_quotes(e.target) + ": " +
+                                   reason(errno));
+        forget_temporary(e.slot);
+        e.temporary.clear();
+        directories.insert(directory_of(e.target));
+    }
+    for (const std::string& dir : directories) sync_directory(dir);
+}
+
+void replace_file(const std::string& target, const OutputFiles::Writer& write,
+                  const OutputFiles::Writer& verify) {
+    OutputFiles files;
+    files.add("output", target);
+    files.write(target, write, verify);
+    files.commit();
+}
+
+void replace_file_with_text(const std::string& target, const std::string& text) {
+    OutputFiles files;
+    files.add("output", target);
+    files.write_text(target, text);
+    files.commit();
 }
 
 }  // namespace sphereflake

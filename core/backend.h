@@ -69,6 +69,13 @@ class Backend {
     BuildStats stats_;
 };
 
+/// How far a backend's pictures may differ from the default backend's in `compare`, with
+/// idiff's meaning of the thresholds (see Tolerance in core/image_compare.h).
+struct CompareTolerance {
+    double fail = 0;          ///< a pixel fails above this difference, fraction of full scale
+    double fail_percent = 0;  ///< share of failing pixels allowed, in percent
+};
+
 /// A registry entry: one lowercase key per backend. A backend spec is the key, optionally
 /// followed by ":" and options, e.g. "embree-user:quality=high,compact".
 struct BackendInfo {
@@ -82,6 +89,9 @@ struct BackendInfo {
     /// The oracle whose answers this backend must match exactly (same sphere, same
     /// distance), or empty where there is none (the oracles themselves).
     std::string oracle;
+    /// compare's tolerance against the default backend for a backend that differs from it
+    /// by design, measured (the registry says where); nullopt: it must be identical.
+    std::optional<CompareTolerance> tolerance_vs_default = std::nullopt;
 };
 
 }  // namespace sphereflake

@@ -1,22 +1,87 @@
 #include "core/image_compare.h"
 
-#include <cmath>
-#include <stdexcept>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <vector>
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
-#include "core/atomic_file.h"
+#include "core/captured_stderr.h"
 #include "core/image_io.h"
+#include "core/memory.h"
 
 namespace sphereflake {
 namespace {
 
 namespace IBA = OIIO::ImageBufAlgo;
+namespace fs = std::filesystem;
 
-/// The picture's 8-bit values as floats of full scale 1, one channel.
+/// A file's pixels as float, and the steps of its integer format (0 for float formats).
+struct Loaded {
+    OIIO::ImageBuf buffer;
+    int levels = 0;
+};
+
+int levels_of(const OIIO::TypeDesc& format) {
+    if (format.basetype == OIIO::TypeDesc::UINT8) return 255;
+    if (format.basetype == OIIO::TypeDesc::UINT16) return 65535;
+    return 0;
+}
+
+Loaded read_image_file(const std::string& path) {
+    if (const std::string problem = input_image_problem(path); !problem.empty())
+        throw ImageInputError(problem, true);
+    CapturedStderr quiet;
+    const auto fail = [&](const std::string& why) {
+        throw ImageInputError(
+            "cannot read '" + path + "': " +
+                library_reason(why, quiet,
+                               "not a complete image in a format this program reads"),
+            false);
+    };
+    // The header first: a file that claims more pixels than memory holds is refused
+    // before anything is allocated for it.
+    OIIO::ImageSpec spec;
+    {
+        std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
+        if (!in) fail(first_line(OIIO::geterror()));
+        spec = in->spec();
+    }
+    const double bytes = double(spec.width) * spec.height * spec.nchannels * sizeof(float);
+    const auto available = available_memory_bytes();
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 ||
+        (available && bytes > double(*available) / 3))
+        fail("its header claims " + std::to_string(spec.width) + "x" +
+             std::to_string(spec.height) + " pixels of " + std::to_string(spec.nchannels) +
+             " channels, more than the memory available");
+    Loaded loaded{OIIO::ImageBuf(path), levels_of(spec.format)};
+    if (!loaded.buffer.read(0, 0, true, OIIO::TypeDesc::FLOAT))
+        fail(first_line(loaded.buffer.geterror()));
+    return loaded;
+}
+
+/// Rounds every value to the nearest of `levels` steps: an 8-bit value read from its exact
+/// 16-bit copy (v * 257 / 65535) comes back as v / 255.
+void quantise(OIIO::ImageBuf& buffer, int levels) {
+    const OIIO::ROI roi = buffer.roi();
+    std::vector<float> values(roi.npixels() * static_cast<std::size_t>(roi.nchannels()));
+    buffer.get_pixels(roi, OIIO::TypeDesc::FLOAT, values.data());
+    for (float& v : values) v = std::nearbyint(v * float(levels)) / float(levels);
+    buffer.set_pixels(roi, OIIO::TypeDesc::FLOAT, values.data());
+}
+
+/// The picture's 8-bit values as floats of full scale 1, one channel named Y.
 OIIO::ImageBuf as_buffer(const Image& image) {
-    OIIO::ImageBuf buffer(OIIO::ImageSpec(image.width, image.height, 1, OIIO::TypeDesc::FLOAT));
+    OIIO::ImageSpec spec(image.width, image.height, 1, OIIO::TypeDesc::FLOAT);
+    spec.channelnames = {"Y"};
+    OIIO::ImageBuf buffer(spec);
     const std::vector<std::uint8_t> levels = image.pixels_8bit();
     std::vector<float> values(levels.begin(), levels.end());
     for (float& v : values) v /= 255.0f;
@@ -25,40 +90,31 @@ OIIO::ImageBuf as_buffer(const Image& image) {
     return buffer;
 }
 
-OIIO::ImageBuf read_first_channel(const std::string& path) {
-    OIIO::ImageBuf buffer(path);
-    if (!buffer.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-        throw ImageFileError("cannot read '" + path + "': " + buffer.geterror());
-    return IBA::channels(buffer, 1, {0});
-}
-
 ImageDifference compare_buffers(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b,
-                                const Tolerance& tolerance) {
-    const IBA::CompareResults any = IBA::compare(a, b, 0.0f, 0.0f);
-    const IBA::CompareResults over = IBA::compare(a, b, static_cast<float>(tolerance.fail),
-                                                  static_cast<float>(tolerance.fail));
-    // CompareResults::error is set by OpenImageIO 2.4 whenever a pixel fails, so it says
-    // nothing beyond nfail; sizes were checked before.
+                                const Tolerance& t) {
     ImageDifference d;
     d.pixels = static_cast<std::uint64_t>(a.spec().width) * a.spec().height;
+    d.channels_a = a.spec().nchannels;
+    d.channels_b = b.spec().nchannels;
+    if (d.channels_a != d.channels_b) return d;
+    // OpenImageIO counts a pixel once, in the first tier it reaches (fail before warn);
+    // a pixel over the fail threshold also counts as a warning here, as a person reads it.
+    const IBA::CompareResults any = IBA::compare(a, b, 0.0f, 0.0f);
+    const IBA::CompareResults over_fail =
+        IBA::compare(a, b, static_cast<float>(t.fail), static_cast<float>(t.fail));
+    const IBA::CompareResults over_warn =
+        IBA::compare(a, b, static_cast<float>(t.warn), static_cast<float>(t.warn));
     d.differing = any.nfail;
-    d.failing = over.nfail;
+    d.failing = over_fail.nfail;
+    d.warning = over_warn.nfail;
     d.max_difference = any.maxerror;
+    d.max_x = any.maxx;
+    d.max_y = any.maxy;
+    d.max_channel = a.spec().channel_name(std::max(any.maxc, 0));
+    d.mean_error = any.meanerror;
+    d.rms_error = any.rms_error;
     d.psnr = any.rms_error > 0 ? any.PSNR : INFINITY;
     return d;
-}
-
-/// |a - b| times 255 * 4 (one 8-bit step is a quarter of the colour map), mapped to
-/// "inferno": black where the pictures agree, yellow where they differ most.
-void write_false_colour(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b,
-                        const std::string& png) {
-    OIIO::ImageBuf amplified = IBA::mul(IBA::absdiff(a, b), 255.0f * 4.0f);
-    amplified = IBA::clamp(amplified, 0.0f, 1.0f);
-    const OIIO::ImageBuf coloured = IBA::color_map(amplified, 0, "inferno");
-    replace_file(png, [&](const std::string& temporary) {
-        if (!coloured.write(temporary, OIIO::TypeDesc::UINT8, "png"))
-            throw ImageFileError("cannot write '" + png + "': " + coloured.geterror());
-    });
 }
 
 void check_same_size(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b,
@@ -70,7 +126,78 @@ void check_same_size(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b,
             std::to_string(b.spec().height));
 }
 
+std::string lowercase_extension(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return ext;
+}
+
+void write_difference(OutputFiles& files, const OIIO::ImageBuf& a, const OIIO::ImageBuf& b,
+                      const std::string& path) {
+    const std::string ext = lowercase_extension(path);
+    OIIO::ImageBuf picture;
+    OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
+    std::string format = ext == ".png"                     ? "png"
+                         : ext == ".tif" || ext == ".tiff" ? "tiff"
+                         : ext == ".exr"                   ? "openexr"
+                                                           : "pnm";
+    if (ext == ".exr") {
+        picture = IBA::absdiff(a, b);
+        type = OIIO::TypeDesc::FLOAT;
+    } else {
+        // One 8-bit step is a quarter of the colour map, so a single step shows.
+        OIIO::ImageBuf amplified = IBA::mul(IBA::maxchan(IBA::absdiff(a, b)), 255.0f * 4.0f);
+        amplified = IBA::clamp(amplified, 0.0f, 1.0f);
+        picture = ext == ".pgm" ? amplified : IBA::color_map(amplified, 0, "inferno");
+    }
+    files.write(
+        path,
+        [&](const std::string& temporary) {
+            CapturedStderr quiet;
+            if (!picture.write(temporary, type, format))
+                throw std::runtime_error(
+                    library_reason(picture.geterror(), quiet, "the image writer failed"));
+        },
+        [&](const std::string& temporary) {
+            verify_image_file(temporary, a.spec().width, a.spec().height);
+        });
+}
+
 }  // namespace
+
+const char* verdict_name(Verdict verdict) {
+    switch (verdict) {
+        case Verdict::kPass:
+            return "PASS";
+        case Verdict::kWarning:
+            return "WARNING";
+        case Verdict::kFail:
+            return "FAIL";
+    }
+    return "FAIL";
+}
+
+Verdict ImageDifference::verdict(const Tolerance& t) const {
+    if (channels_a != channels_b) return Verdict::kFail;
+    if (failing_percent() > t.fail_percent || max_difference > t.hard_fail)
+        return Verdict::kFail;
+    if (warning_percent() > t.warn_percent) return Verdict::kWarning;
+    return Verdict::kPass;
+}
+
+std::string input_image_problem(const std::string& path) {
+    if (path.empty()) return "an image path is empty";
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0)
+        return errno == ENOENT ? "" : "cannot read '" + path + "': " + std::strerror(errno);
+    if (S_ISDIR(st.st_mode)) return "'" + path + "' is a directory, not an image file";
+    if (S_ISCHR(st.st_mode)) return "'" + path + "' is a character device, not an image file";
+    if (S_ISBLK(st.st_mode)) return "'" + path + "' is a block device, not an image file";
+    if (S_ISFIFO(st.st_mode)) return "'" + path + "' is a FIFO, not an image file";
+    if (!S_ISREG(st.st_mode)) return "'" + path + "' is not a regular file";
+    return "";
+}
 
 ImageDifference compare_images(const Image& a, const Image& b, const Tolerance& tolerance) {
     const OIIO::ImageBuf ba = as_buffer(a), bb = as_buffer(b);
@@ -79,26 +206,28 @@ ImageDifference compare_images(const Image& a, const Image& b, const Tolerance& 
 }
 
 ImageDifference compare_files(const std::string& a, const std::string& b,
-                              const Tolerance& tolerance,
-                              const std::optional<std::string>& difference_png) {
-    const OIIO::ImageBuf ba = read_first_channel(a), bb = read_first_channel(b);
-    check_same_size(ba, bb, "'" + a + "' and '" + b + "'");
-    const ImageDifference d = compare_buffers(ba, bb, tolerance);
-    if (difference_png) write_false_colour(ba, bb, *difference_png);
+                              const Tolerance& tolerance, OutputFiles* files,
+                              const std::string& difference, bool only_if_different) {
+    Loaded la = read_image_file(a), lb = read_image_file(b);
+    check_same_size(la.buffer, lb.buffer, "'" + a + "' and '" + b + "'");
+    // Compare at the coarser grid: a float or 16-bit file is rounded to the 8-bit steps of
+    // the other; two float files are compared as they are.
+    const int levels = la.levels && lb.levels ? std::min(la.levels, lb.levels)
+                                              : std::max(la.levels, lb.levels);
+    if (levels && la.levels != levels) quantise(la.buffer, levels);
+    if (levels && lb.levels != levels) quantise(lb.buffer, levels);
+    const ImageDifference d = compare_buffers(la.buffer, lb.buffer, tolerance);
+    if (files && !difference.empty() && d.channels_a == d.channels_b &&
+        (!only_if_different || d.differing > 0))
+        write_difference(*files, la.buffer, lb.buffer, difference);
     return d;
 }
 
-void write_difference_pictures(const Image& a, const Image& b, const std::string& png,
-                               const std::string& exr) {
+void write_difference_pictures(OutputFiles& files, const Image& a, const Image& b,
+                               const std::string& png, const std::string& exr) {
     const OIIO::ImageBuf ba = as_buffer(a), bb = as_buffer(b);
-    if (!png.empty()) write_false_colour(ba, bb, png);
-    if (!exr.empty()) {
-        const OIIO::ImageBuf difference = IBA::absdiff(ba, bb);
-        replace_file(exr, [&](const std::string& temporary) {
-            if (!difference.write(temporary, OIIO::TypeDesc::FLOAT, "openexr"))
-                throw ImageFileError("cannot write '" + exr + "': " + difference.geterror());
-        });
-    }
+    if (!png.empty()) write_difference(files, ba, bb, png);
+    if (!exr.empty()) write_difference(files, ba, bb, exr);
 }
 
 }  // namespace sphereflake

@@ -13,6 +13,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "core/atomic_file.h"
+#include "core/captured_stderr.h"
 
 namespace sphereflake {
 namespace {
@@ -29,19 +30,24 @@ std::string lowercase_extension(const std::string& path) {
     return ext;
 }
 
+/// Writes `image` in the format `target`'s extension names into the file `temporary`; throws
+/// the library's reason.
 void write_pixels(const Image& image, const std::string& target, const std::string& temporary) {
+    CapturedStderr quiet;
+    const auto fail = [&](const std::string& why) {
+        throw std::runtime_error(library_reason(why, quiet, "the image writer failed"));
+    };
     const std::string ext = lowercase_extension(target);
     const bool is_float = ext == ".exr";
     const int channels = ext == ".ppm" ? 3 : 1;
 
     // The writer is chosen by the target's name; it writes to the temporary one.
     std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(target);
-    if (!out) throw ImageFileError("cannot write " + target + ": " + OIIO::geterror());
+    if (!out) fail(OIIO::geterror());
     OIIO::ImageSpec spec(image.width, image.height, channels,
                          is_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
     if (channels == 1) spec.channelnames = {"Y"};
-    if (!out->open(temporary, spec))
-        throw ImageFileError("cannot write " + target + ": " + out->geterror());
+    if (!out->open(temporary, spec)) fail(out->geterror());
 
     bool ok;
     if (is_float) {
@@ -56,8 +62,8 @@ void write_pixels(const Image& image, const std::string& target, const std::stri
         }
         ok = out->write_image(OIIO::TypeDesc::UINT8, grey.data());
     }
-    if (!ok || !out->close())
-        throw ImageFileError("cannot write " + target + ": " + out->geterror());
+    const bool closed = out->close();
+    if (!ok || !closed) fail(out->geterror());
 }
 
 }  // namespace
@@ -80,28 +86,50 @@ void check_image_path(const std::string& path) {
     if (!has_image_extension(path))
         throw ImageFileError("unknown image extension in '" + path +
                              "'; allowed: " + image_extensions());
-    std::error_code error;
-    if (fs::is_directory(path, error))
-        throw ImageFileError("'" + path + "' is a directory, not an image file");
-    const fs::path parent = fs::path(path).parent_path();
-    const fs::path dir = parent.empty() ? fs::path(".") : parent;
-    if (!fs::is_directory(dir, error))
-        throw ImageFileError("cannot write '" + path + "': directory '" + dir.string() +
-                             "' does not exist");
-    if (::access(dir.c_str(), W_OK) != 0)
-        throw ImageFileError("cannot write '" + path + "': directory '" + dir.string() +
-                             "' is not writable");
-    if (fs::exists(path, error) && ::access(path.c_str(), W_OK) != 0)
-        throw ImageFileError("cannot write '" + path + "': the file is not writable");
+    if (const std::string problem = output_target_problem(path); !problem.empty())
+        throw ImageFileError(problem);
+}
+
+void verify_image_file(const std::string& path, int width, int height) {
+    // Every scanline is decoded: a file cut short by a full disk fails here, whichever
+    // library wrote it and whether or not it reported the short write.
+    CapturedStderr quiet;
+    const auto fail = [&](const std::string& why) {
+        throw std::runtime_error("cannot read it back: " +
+                                 library_reason(why, quiet, "the file is incomplete"));
+    };
+    std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
+    if (!in) fail(OIIO::geterror());
+    const OIIO::ImageSpec spec = in->spec();
+    if (spec.width != width || spec.height != height)
+        fail("it reads as " + std::to_string(spec.width) + "x" + std::to_string(spec.height));
+    std::vector<float> row(static_cast<std::size_t>(spec.width) * spec.nchannels);
+    bool ok = true;
+    if (spec.tile_width > 0) {
+        std::vector<float> all(row.size() * static_cast<std::size_t>(spec.height));
+        ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data());
+    } else {
+        for (int y = 0; ok && y < spec.height; ++y)
+            ok = in->read_scanline(y + spec.y, 0, OIIO::TypeDesc::FLOAT, row.data());
+    }
+    if (!ok) fail(in->geterror());
+}
+
+void write_image(OutputFiles& files, const Image& image, const std::string& path) {
+    files.write(
+        path, [&](const std::string& temporary) { write_pixels(image, path, temporary); },
+        [&](const std::string& temporary) {
+            verify_image_file(temporary, image.width, image.height);
+        });
 }
 
 void write_image(const Image& image, const std::string& path) {
     check_image_path(path);
     try {
-        replace_file(
-            path, [&](const std::string& temporary) { write_pixels(image, path, temporary); });
-    } catch (const ImageFileError&) {
-        throw;
+        OutputFiles files;
+        files.add("output", path);
+        write_image(files, image, path);
+        files.commit();
     } catch (const std::exception& e) {
         throw ImageFileError(e.what());
     }

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/atomic_file.h"
 #include "core/image.h"
 
 namespace sphereflake {
@@ -20,14 +21,23 @@ std::string image_extensions();
 /// True when `path` ends in one of image_extensions() (case-insensitive).
 bool has_image_extension(const std::string& path);
 
-/// Throws ImageFileError unless `path` could be written: a known extension, an existing
-/// directory that may be written to, and not itself a directory. Writes nothing.
+/// Throws ImageFileError unless `path` could be written: a known extension and
+/// output_target_problem() has nothing against it. Writes nothing.
 void check_image_path(const std::string& path);
 
-/// Writes `image` to `path`: 8-bit grey floor(256 * mean) for .png, .pgm, .tif (.ppm repeats
-/// it in three channels), float linear mean for .exr. The file is written beside the target
-/// under a temporary name and renamed over it, so a failure never leaves a truncated file
-/// and never damages an existing one. Throws ImageFileError.
+/// Reads every pixel of the image file `path` (throws the reason when one cannot be read,
+/// or the size is not `width` x `height`): how a written file is checked before it
+/// replaces anything.
+void verify_image_file(const std::string& path, int width, int height);
+
+/// Writes `image` as the output `path` of `files` (added before): 8-bit grey
+/// floor(256 * mean) for .png, .pgm, .tif (.ppm repeats it in three channels), float linear
+/// mean for .exr; then reads it back. Throws OutputWriteError.
+void write_image(OutputFiles& files, const Image& image, const std::string& path);
+
+/// write_image() as the only output of its own OutputFiles: checked, written, read back,
+/// renamed over `path`. A failure never leaves a truncated file nor changes an existing
+/// one. Throws ImageFileError.
 void write_image(const Image& image, const std::string& path);
 
 }  // namespace sphereflake
