@@ -9,12 +9,14 @@ add_executable(sphereflake_test
     bench_smoke_test.cpp
     camera_test.cpp
     cli_runner.cpp
+    cli_fuzz_test.cpp
     cli_test.cpp
     compare_test.cpp
     conformance_test.cpp
     embree_test.cpp
     generator_test.cpp
     image_io_test.cpp
+    output_integrity_test.cpp
     reference_image_test.cpp
     render_test.cpp
     random_rays.cpp
