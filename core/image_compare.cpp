@@ -60,7 +60,8 @@ Loaded read_image_file(const std::string& path) {
         (available && bytes > double(*available) / 3))
         fail("its header claims " + std::to_string(spec.width) + "x" +
              std::to_string(spec.height) + " pixels of " + std::to_string(spec.nchannels) +
-             " channels, more than the memory available");
+             (spec.nchannels == 1 ? " channel" : " channels") +
+             ", more than the memory available");
     Loaded loaded{OIIO::ImageBuf(path), levels_of(spec.format)};
     if (!loaded.buffer.read(0, 0, true, OIIO::TypeDesc::FLOAT))
         fail(first_line(loaded.buffer.geterror()));
@@ -214,8 +215,12 @@ ImageDifference compare_files(const std::string& a, const std::string& b,
     // the other; two float files are compared as they are.
     const int levels = la.levels && lb.levels ? std::min(la.levels, lb.levels)
                                               : std::max(la.levels, lb.levels);
-    if (levels && la.levels != levels) quantise(la.buffer, levels);
-    if (levels && lb.levels != levels) quantise(lb.buffer, levels);
+    // Both go through the same rounding: OpenImageIO's 8-bit to float (v * (1 / 255.0f))
+    // and a rounded 16-bit value divided by 255 can differ in the last bit.
+    if (levels) {
+        quantise(la.buffer, levels);
+        quantise(lb.buffer, levels);
+    }
     const ImageDifference d = compare_buffers(la.buffer, lb.buffer, tolerance);
     if (files && !difference.empty() && d.channels_a == d.channels_b &&
         (!only_if_different || d.differing > 0))

@@ -13,6 +13,7 @@ add_executable(sphereflake_test
     cli_test.cpp
     compare_test.cpp
     conformance_test.cpp
+    diff_gate_test.cpp
     embree_test.cpp
     generator_test.cpp
     image_io_test.cpp

@@ -92,10 +92,14 @@ TEST_F(CompareCli, CompareWritesPicturesTableAndJson) {
     EXPECT_EQ(table["reference"], "skiparray");
     EXPECT_EQ(table["backends"][2]["differing_pixels"], 0);  // embree-user: bit-identical
     EXPECT_FALSE(fs::exists(dir_ / "compare" / "embree-user-diff.png"));
-    // Exit 1 exactly when some backend is outside the (default: zero) tolerance.
+    // Exit 1 exactly when some backend is outside its tolerance (zero, or the registry's).
+    bool any_fail = false;
+    for (const auto& row : table["backends"]) {
+        EXPECT_EQ(row["within"], row["result"] != "FAIL") << row;
+        any_fail = any_fail || row["result"] == "FAIL";
+    }
+    EXPECT_EQ(run.exit_code, any_fail ? 1 : 0);
     const auto old = table["backends"][1];
-    EXPECT_EQ(run.exit_code, old["differing_pixels"].get<int>() > 0 ? 1 : 0);
-    EXPECT_EQ(old["within"], run.exit_code == 0);
     if (old["differing_pixels"].get<int>() > 0) {
         EXPECT_TRUE(fs::exists(dir_ / "compare" / "skiparray-2005-diff.png"));
         EXPECT_TRUE(fs::exists(dir_ / "compare" / "skiparray-2005-diff.exr"));

@@ -1,0 +1,303 @@
+// diff and compare as regression gates: constructed image pairs and paths, one case each of
+// what a gate must not get wrong.
+
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include "backends/registry.h"
+#include "tests/cli_runner.h"
+#include "tests/test_support.h"
+
+namespace sphereflake {
+namespace {
+
+namespace fs = std::filesystem;
+
+using test::CliRun;
+using test::line_count;
+
+constexpr int kW = 40, kH = 25;
+
+/// Writes `values` (kW x kH x channels, row-major) to `path` in `type`.
+void write_file(const fs::path& path, int channels, const std::vector<float>& values,
+                OIIO::TypeDesc type = OIIO::TypeDesc::UINT8) {
+    auto out = OIIO::ImageOutput::create(path.string());
+    ASSERT_TRUE(out);
+    OIIO::ImageSpec spec(kW, kH, channels, type);
+    ASSERT_TRUE(out->open(path.string(), spec)) << out->geterror();
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::FLOAT, values.data())) << out->geterror();
+    ASSERT_TRUE(out->close());
+}
+
+/// 8-bit levels spread over the range, the same in every channel.
+std::vector<float> levels(int channels) {
+    std::vector<float> v(std::size_t(kW) * kH * channels);
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = float((i / channels * 7) % 256) / 255.0f;
+    return v;
+}
+
+float& at(std::vector<float>& v, int channels, int x, int y, int c) {
+    return v[(std::size_t(y) * kW + x) * channels + c];
+}
+
+/// The format and channels of an image file, as OpenImageIO reads them.
+struct FileKind {
+    std::string format;
+    OIIO::TypeDesc type;
+    int channels;
+};
+FileKind kind_of(const fs::path& path) {
+    auto in = OIIO::ImageInput::open(path.string());
+    if (!in) return {"", OIIO::TypeDesc::UNKNOWN, 0};
+    return {in->format_name(), in->spec().format, in->spec().nchannels};
+}
+
+class DiffGate : public testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = test::make_temp_dir();
+        base_ = levels(3);
+        write_file(dir_ / "rgb.png", 3, base_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+    CliRun diff(std::vector<std::string> args) {
+        args.insert(args.begin(), "diff");
+        // A diff that reads a FIFO would never end: SIGALRM turns that into a failure.
+        return test::run_cli_in_child(dir_, args, [] { ::alarm(30); });
+    }
+    fs::path dir_;
+    std::vector<float> base_;
+};
+
+TEST_F(DiffGate, AChangeInOneChannelOnlyFailsAndIsLocated) {
+    std::vector<float> green = base_;
+    at(green, 3, 14, 9, 1) = std::min(1.0f, at(green, 3, 14, 9, 1) + 64 / 255.0f);
+    write_file(dir_ / "green.png", 3, green);
+    const CliRun run = diff({"rgb.png", "green.png"});
+    EXPECT_EQ(run.exit_code, 1) << run.out << run.err;
+    EXPECT_NE(run.out.find("1 of 1000 pixels differ"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("at (14, 9) channel G"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("max 0.2510"), std::string::npos) << run.out;
+    for (const char* word : {"mean", "RMS", "PSNR", "FAIL"})
+        EXPECT_NE(run.out.find(word), std::string::npos) << word << " in " << run.out;
+}
+
+TEST_F(DiffGate, DifferentChannelCountsFailNamingBoth) {
+    std::vector<float> grey(std::size_t(kW) * kH);
+    for (std::size_t i = 0; i < grey.size(); ++i) grey[i] = base_[3 * i];
+    write_file(dir_ / "grey.png", 1, grey);
+    const CliRun run = diff({"grey.png", "rgb.png"});
+    EXPECT_EQ(run.exit_code, 1) << run.err;
+    EXPECT_NE(run.out.find("1 channel against 3 channels"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("FAIL"), std::string::npos) << run.out;
+}
+
+TEST_F(DiffGate, WarnTierBelowFailAndHardLimitAboveIt) {
+    std::vector<float> near = base_;
+    for (int x = 0; x < 10; ++x) at(near, 3, x, 3, 0) += 3 / 255.0f;       // 10 pixels, 3 steps
+    at(near, 3, 20, 20, 2) = at(near, 3, 20, 20, 2) > 0.5f ? 0.0f : 1.0f;  // one far off
+    write_file(dir_ / "near.png", 3, near);
+
+    // Within --fail for all but one pixel (0.1% allowed), over --warn for 11: WARNING, exit 0.
+    const CliRun warn = diff(
+        {"rgb.png", "near.png", "--fail", "0.1", "--fail-percent", "0.1", "--warn", "0.001"});
+    EXPECT_EQ(warn.exit_code, 0) << warn.out << warn.err;
+    EXPECT_NE(warn.out.find("WARNING"), std::string::npos) << warn.out;
+    const CliRun pass = diff({"rgb.png", "near.png", "--fail", "0.1", "--fail-percent", "0.1",
+                              "--warn", "0.001", "--warn-percent", "2"});
+    EXPECT_EQ(pass.exit_code, 0);
+    EXPECT_NE(pass.out.find(": PASS"), std::string::npos) << pass.out;
+    // The single pixel far off fails a hard limit whatever the share allowed.
+    const CliRun hard = diff({"rgb.png", "near.png", "--fail", "0.1", "--fail-percent", "100",
+                              "--hard-fail", "0.5"});
+    EXPECT_EQ(hard.exit_code, 1) << hard.out;
+    EXPECT_NE(hard.out.find("hard-fail"), std::string::npos) << hard.out;
+    EXPECT_EQ(diff({"rgb.png", "near.png", "--fail", "0.1", "--fail-percent", "100",
+                    "--hard-fail", "1"})
+                  .exit_code,
+              0);
+}
+
+TEST_F(DiffGate, TheDifferencePictureTakesTheFormatOfItsExtension) {
+    std::vector<float> other = base_;
+    at(other, 3, 1, 1, 0) = 1.0f - at(other, 3, 1, 1, 0);
+    write_file(dir_ / "other.png", 3, other);
+    const struct {
+        const char* name;
+        const char* format;
+        OIIO::TypeDesc type;
+        int channels;
+    } expected[] = {
+        {"d.exr", "openexr", OIIO::TypeDesc::FLOAT, 3},
+        {"d.png", "png", OIIO::TypeDesc::UINT8, 3},
+        {"d.tif", "tiff", OIIO::TypeDesc::UINT8, 3},
+        {"d.tiff", "tiff", OIIO::TypeDesc::UINT8, 3},
+        {"d.ppm", "pnm", OIIO::TypeDesc::UINT8, 3},
+        {"d.pgm", "pnm", OIIO::TypeDesc::UINT8, 1},
+    };
+    for (const auto& e : expected) {
+        EXPECT_EQ(diff({"rgb.png", "other.png", "-o", e.name}).exit_code, 1) << e.name;
+        const FileKind kind = kind_of(dir_ / e.name);
+        EXPECT_EQ(kind.format, e.format) << e.name;
+        EXPECT_EQ(kind.type, e.type) << e.name;
+        EXPECT_EQ(kind.channels, e.channels) << e.name;
+    }
+    // --od: only when the images differ.
+    EXPECT_EQ(diff({"rgb.png", "rgb.png", "-o", "same.png", "--od"}).exit_code, 0);
+    EXPECT_FALSE(fs::exists(dir_ / "same.png"));
+    EXPECT_EQ(diff({"rgb.png", "other.png", "-o", "od.png", "--od"}).exit_code, 1);
+    EXPECT_TRUE(fs::exists(dir_ / "od.png"));
+    EXPECT_EQ(diff({"rgb.png", "rgb.png", "-o", "always.png"}).exit_code, 0);
+    EXPECT_TRUE(fs::exists(dir_ / "always.png"));
+    EXPECT_EQ(diff({"rgb.png", "other.png", "-o", "d.bmp2"}).exit_code, 2);
+}
+
+TEST_F(DiffGate, EmptyAndNonRegularPathsAreRefusedBeforeReading) {
+    ASSERT_EQ(::mkfifo((dir_ / "fifo.png").c_str(), 0644), 0);
+    fs::create_directory(dir_ / "folder.png");
+    for (const std::string& bad : {std::string(""), std::string("fifo.png"),
+                                   std::string("folder.png"), std::string("/dev/zero")}) {
+        for (const bool first : {true, false}) {
+            const CliRun run = first ? diff({bad, "rgb.png"}) : diff({"rgb.png", bad});
+            EXPECT_EQ(run.exit_code, 2) << "'" << bad << "' " << run.err;
+            EXPECT_EQ(line_count(run.err), 1u) << run.err;
+            EXPECT_EQ(run.out, "") << "a gate with a bad path must not print a result";
+            if (!bad.empty()) {
+                EXPECT_NE(run.err.find(bad), std::string::npos) << run.err;
+            } else {
+                EXPECT_NE(run.err.find("empty"), std::string::npos) << run.err;
+            }
+        }
+    }
+}
+
+TEST_F(DiffGate, NanInfiniteAndNegativeTolerancesAreBadInput) {
+    for (const char* flag :
+         {"--fail", "--fail-percent", "--warn", "--warn-percent", "--hard-fail"})
+        for (const char* value : {"nan", "-nan", "inf", "-1"}) {
+            const CliRun run = diff({"rgb.png", "rgb.png", flag, value});
+            EXPECT_EQ(run.exit_code, 2) << flag << " " << value << ": " << run.out;
+            EXPECT_EQ(line_count(run.err), 1u) << run.err;
+            EXPECT_NE(run.err.find(flag), std::string::npos) << run.err;
+        }
+}
+
+TEST_F(DiffGate, AnEightBitPictureEqualsItsExactSixteenBitCopy) {
+    write_file(dir_ / "rgb16.png", 3, base_, OIIO::TypeDesc::UINT16);
+    write_file(dir_ / "rgb16.tif", 3, base_, OIIO::TypeDesc::UINT16);
+    write_file(dir_ / "rgbf.exr", 3, base_, OIIO::TypeDesc::FLOAT);
+    ASSERT_EQ(kind_of(dir_ / "rgb16.png").type, OIIO::TypeDesc::UINT16);
+    for (const char* copy : {"rgb16.png", "rgb16.tif", "rgbf.exr"}) {
+        const CliRun run = diff({"rgb.png", copy});
+        EXPECT_EQ(run.exit_code, 0) << copy << ": " << run.out;
+        EXPECT_NE(run.out.find("0 of 1000 pixels differ"), std::string::npos) << run.out;
+    }
+    // One 16-bit step is below the 8-bit grid and is not a difference; one 8-bit step is.
+    std::vector<float> step = base_;
+    at(step, 3, 5, 5, 0) += 1 / 255.0f;
+    write_file(dir_ / "step16.png", 3, step, OIIO::TypeDesc::UINT16);
+    EXPECT_EQ(diff({"rgb.png", "step16.png"}).exit_code, 1);
+}
+
+TEST_F(DiffGate, LibraryNoiseBecomesOneLineOfOurOwn) {
+    const std::string png = test::read_text(dir_ / "rgb.png");
+    std::ofstream(dir_ / "cut.png", std::ios::binary) << png.substr(0, png.size() / 2);
+    std::ofstream(dir_ / "short.pgm", std::ios::binary) << "P5\n40 25\n255\nabc";
+    // A valid PNG header that claims 100000 x 100000 pixels, then the start of its data.
+    std::string huge = png.substr(0, 33);
+    const auto put32 = [&](std::size_t i, std::uint32_t n) {
+        for (int b = 0; b < 4; ++b) huge[i + b] = char(n >> (24 - 8 * b));
+    };
+    put32(16, 100000);  // width and height, big-endian, in the IHDR chunk
+    put32(20, 100000);
+    std::uint32_t crc = 0xFFFFFFFFu;  // over the chunk's type and data, as PNG asks
+    for (std::size_t i = 12; i < 29; ++i) {
+        crc ^= std::uint8_t(huge[i]);
+        for (int k = 0; k < 8; ++k) crc = (crc >> 1) ^ (0xEDB88320u & (0u - (crc & 1u)));
+    }
+    put32(29, ~crc);
+    std::ofstream(dir_ / "huge.png", std::ios::binary) << huge << png.substr(33);
+    for (const char* bad : {"cut.png", "short.pgm", "huge.png"}) {
+        const CliRun run = diff({"rgb.png", bad});
+        EXPECT_EQ(run.exit_code, 3) << bad << run.out;
+        EXPECT_EQ(line_count(run.err), 1u) << bad << ":\n" << run.err;
+        EXPECT_EQ(run.err.rfind("sphereflake: cannot read '", 0), 0u) << run.err;
+        EXPECT_NE(run.err.find(bad), std::string::npos) << run.err;
+        EXPECT_EQ(run.err.find(": \n"), std::string::npos) << "no reason given: " << run.err;
+        EXPECT_EQ(run.err.find("DEBUG"), std::string::npos) << run.err;
+    }
+}
+
+// --- compare ----------------------------------------------------------------------------
+
+class CompareGate : public testing::Test {
+  protected:
+    void SetUp() override { dir_ = test::make_temp_dir(); }
+    void TearDown() override { fs::remove_all(dir_); }
+    fs::path dir_;
+};
+
+TEST_F(CompareGate, FirstLineStatesTheToleranceAndEveryRowItsVerdict) {
+    const CliRun run =
+        test::run_cli(dir_, {"compare", "--level", "3", "--size", "32", "--backends",
+                             "skiparray,embree-user", "--fail", "0.01"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    const std::string first = run.out.substr(0, run.out.find('\n'));
+    EXPECT_NE(first.find("tolerance"), std::string::npos) << first;
+    EXPECT_NE(first.find("0.01"), std::string::npos) << first;
+    EXPECT_NE(run.out.find("result"), std::string::npos) << run.out;
+    std::size_t rows = 0;
+    for (std::size_t at = run.out.find("PASS"); at != std::string::npos;
+         at = run.out.find("PASS", at + 1))
+        ++rows;
+    EXPECT_EQ(rows, 2u) << run.out;
+}
+
+TEST_F(CompareGate, BackendsWithOptionsAreGivenOneByOne) {
+    const CliRun run =
+        test::run_cli(dir_, {"compare", "--level", "2", "--size", "16", "--backends",
+                             "skiparray", "--backend", "embree-user:quality=high,compact",
+                             "--backend", "embree-user:path=4", "--quiet"});
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_TRUE(fs::exists(dir_ / "compare" / "embree-user_quality_high_compact.png"));
+    EXPECT_TRUE(fs::exists(dir_ / "compare" / "embree-user_path_4.png"));
+    const CliRun comma = test::run_cli(
+        dir_, {"compare", "--backends", "skiparray,embree-user:quality=high,compact"});
+    EXPECT_EQ(comma.exit_code, 2);
+    EXPECT_NE(comma.err.find("--backend KEY:OPTIONS"), std::string::npos) << comma.err;
+}
+
+TEST_F(CompareGate, RegistryToleranceLetsTheDocumentedExamplePassForTheRightReason) {
+    const BackendInfo* old = find_backend("skiparray-2005");
+    if (!old->tolerance_vs_default) GTEST_SKIP() << "no registry tolerance for skiparray-2005";
+    // docs/comparing.md's example at a smaller size: skiparray-2005 differs by design.
+    const CliRun run =
+        test::run_cli(dir_, {"compare", "--level", "6", "--size", "256", "--backends",
+                             "skiparray,skiparray-2005,embree-user,embree-spheres"});
+    EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+    EXPECT_NE(run.out.substr(0, run.out.find('\n')).find("registry"), std::string::npos)
+        << run.out;
+    // The same run held to zero difference fails, and says which backend.
+    const CliRun strict =
+        test::run_cli(dir_, {"compare", "--level", "6", "--size", "256", "--backends",
+                             "skiparray,skiparray-2005", "--fail", "0"});
+    EXPECT_EQ(strict.exit_code, 1);
+    const std::size_t row = strict.out.find("\nskiparray-2005");
+    ASSERT_NE(row, std::string::npos) << strict.out;
+    EXPECT_NE(strict.out.substr(row, strict.out.find('\n', row + 1) - row).find("FAIL"),
+              std::string::npos)
+        << strict.out;
+}
+
+}  // namespace
+}  // namespace sphereflake
