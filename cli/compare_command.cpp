@@ -172,7 +172,7 @@ Image render_row(const CompareOptions& o, Row& row, TerminalProgress& progress,
     progress.stage(name + ": building level " + std::to_string(o.render.level));
     std::unique_ptr<Backend> backend = create_backend(row.backend);
     backend->build(o.render.level);
-    progress.stage(name);
+    progress.label(name);
     RenderResult result =
         progress.active()
             ? render(*backend, o.render.view,

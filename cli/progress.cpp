@@ -22,6 +22,11 @@ void TerminalProgress::stage(const std::string& text) {
     show(text);
 }
 
+void TerminalProgress::label(const std::string& text) {
+    std::lock_guard lock(mutex_);
+    stage_ = text;
+}
+
 void TerminalProgress::rendered(std::uint64_t done, std::uint64_t total) {
     if (!active_) return;
     std::lock_guard lock(mutex_);

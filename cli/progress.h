@@ -16,7 +16,9 @@ class TerminalProgress {
 
     /// "embree-user: building level 9".
     void stage(const std::string& text);
-    /// "<stage text>: rendering 45.3%", at most ten times a second; safe from any thread.
+    /// Sets what rendered() prints before its percentage, printing nothing yet.
+    void label(const std::string& text);
+    /// "<label>: rendering 45.3%", at most ten times a second; safe from any thread.
     void rendered(std::uint64_t done, std::uint64_t total);
     /// Removes the line.
     void clear();

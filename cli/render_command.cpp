@@ -90,7 +90,7 @@ int run_render(RenderOptions& o) {
     progress.stage(o.backend + ": building level " + std::to_string(o.level));
     std::unique_ptr<Backend> backend = create_backend(o.backend);
     backend->build(o.level);
-    progress.stage(o.backend);
+    progress.label(o.backend);
     const RenderResult result =
         progress.active()
             ? render(*backend, o.view,

@@ -224,16 +224,59 @@ void OutputFiles::write_text(const std::string& path, const std::string& text) {
 }
 
 void OutputFiles::commit() {
+    // Each existing target keeps a second name (a hard link) until every rename succeeded,
+    // so that a rename failing half-way (a target turned into a directory meanwhile, an I/O
+    // error) can put back the files already replaced.
+    struct Replaced {
+        Entry* entry;
+        std::string backup;  ///< the old file's second name; "" when there was none
+        int slot = -1;
+        bool existed = true;
+    };
+    std::vector<Replaced> replaced;
+    const auto drop_backups = [&] {
+        for (Replaced& r : replaced)
+            if (!r.backup.empty()) {
+                ::unlink(r.backup.c_str());
+                forget_temporary(r.slot);
+            }
+    };
     std::set<std::string> directories;
     for (Entry& e : entries_) {
         if (!e.written) continue;
-        if (::rename(e.temporary.c_str(), e.target.c_str()) != 0)
+        Replaced r{&e, temporary_name_for(e.target)};
+        struct stat st {};
+        r.existed = ::lstat(e.target.c_str(), &st) == 0;
+        r.slot = register_temporary(r.backup);
+        if (!r.existed || ::link(e.target.c_str(), r.backup.c_str()) != 0) {
+            forget_temporary(r.slot);
+            r.backup.clear();
+        }
+        if (::rename(e.temporary.c_str(), e.target.c_str()) != 0) {
+            const int error = errno;
+            if (!r.backup.empty()) {
+                ::unlink(r.backup.c_str());
+                forget_temporary(r.slot);
+            }
+            for (auto it = replaced.rbegin(); it != replaced.rend(); ++it) {
+                if (!it->existed) {
+                    ::unlink(it->entry->target.c_str());
+                } else if (!it->backup.empty() &&
+                           ::rename(it->backup.c_str(), it->entry->target.c_str()) == 0) {
+                    forget_temporary(it->slot);
+                    it->backup.clear();
+                }
+            }
+            drop_backups();
             throw OutputWriteError("cannot write " + in_quotes(e.target) + ": " +
-                                   reason(errno));
+                                   reason(error) + "; no file was changed");
+        }
         forget_temporary(e.slot);
         e.temporary.clear();
         directories.insert(directory_of(e.target));
+        replaced.push_back(std::move(r));
     }
+    drop_backups();
     for (const std::string& dir : directories) sync_directory(dir);
 }
 

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -275,6 +276,20 @@ TEST_F(CompareGate, BackendsWithOptionsAreGivenOneByOne) {
         dir_, {"compare", "--backends", "skiparray,embree-user:quality=high,compact"});
     EXPECT_EQ(comma.exit_code, 2);
     EXPECT_NE(comma.err.find("--backend KEY:OPTIONS"), std::string::npos) << comma.err;
+}
+
+TEST_F(CompareGate, OnATerminalProgressNamesTheBackendAndHowFarItGot) {
+    if (!fs::exists("/usr/bin/script")) GTEST_SKIP() << "no script(1) to give a terminal";
+    // script(1) runs the command on a pseudo-terminal and copies what it prints.
+    const std::string command = "cd '" + dir_.string() + "' && /usr/bin/script -qfc \"'" +
+                                SPHEREFLAKE_CLI +
+                                "' compare --level 4 --size 64 --backends "
+                                "skiparray,embree-user --quiet\" /dev/null > tty.txt 2>&1";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    const std::string seen = test::read_text(dir_ / "tty.txt");
+    for (const char* part : {"[1/2] skiparray: building level 4", "[1/2] skiparray: rendering",
+                             "[2/2] embree-user: building level 4", "100.0%"})
+        EXPECT_NE(seen.find(part), std::string::npos) << part << " in " << seen;
 }
 
 TEST_F(CompareGate, RegistryToleranceLetsTheDocumentedExamplePassForTheRightReason) {

@@ -98,6 +98,28 @@ TEST_F(OutputIntegrity, InjectedWriterFailureLeavesTargetAndNoTemporary) {
     expect_no_temporaries("writer failures");
 }
 
+TEST_F(OutputIntegrity, ARenameFailingHalfWayPutsBackTheFilesAlreadyReplaced) {
+    precious("first.txt");
+    precious("second.txt");
+    {
+        OutputFiles files;
+        files.add("--first", (dir_ / "first.txt").string());
+        files.add("--third", (dir_ / "third.txt").string());  // did not exist before
+        files.add("--second", (dir_ / "second.txt").string());
+        files.write_text((dir_ / "third.txt").string(), "new third");
+        files.write_text((dir_ / "first.txt").string(), "new first");
+        files.write_text((dir_ / "second.txt").string(), "new second");
+        // Between the checks and the commit, the second target becomes a folder with a file.
+        fs::remove(dir_ / "second.txt");
+        fs::create_directories(dir_ / "second.txt" / "inside");
+        EXPECT_THROW(files.commit(), OutputWriteError);
+    }  // the temporaries are removed with `files`
+    expect_precious("first.txt", "rolled back");
+    EXPECT_FALSE(fs::exists(dir_ / "third.txt"));
+    EXPECT_TRUE(fs::is_directory(dir_ / "second.txt"));
+    expect_no_temporaries("rolled back");
+}
+
 TEST_F(OutputIntegrity, TruncatedImageFailsTheReadBack) {
     const std::string golden = (dir_ / "golden.png").string();
     const std::string bytes = read_text(golden);
