@@ -73,17 +73,19 @@ ImageDifference compare_images(const Image& a, const Image& b, const Tolerance& 
 /// the file and the library's reason; the library prints nothing itself) and
 /// std::invalid_argument when their sizes differ. A different channel count is not an
 /// error: the result names both counts and fails. With `difference`, also writes the
-/// difference picture (see write_difference_picture) as that output of `files`, when
-/// `only_if_different` is false or the images differ.
+/// difference picture (in the format of its extension, as write_difference_pictures does)
+/// as that output of `files` (added before), unless `only_if_different` and the images
+/// are equal.
 ImageDifference compare_files(const std::string& a, const std::string& b,
                               const Tolerance& tolerance, OutputFiles* files = nullptr,
                               const std::string& difference = "",
                               bool only_if_different = false);
 
-/// The difference of two pictures as the output `path` of `files`, in the format its
-/// extension names: .exr the absolute difference of every channel in float; .png, .tif,
-/// .tiff, .ppm the largest channel difference amplified so that one 8-bit step is a quarter
-/// of the "inferno" colour map (black where equal), 8-bit; .pgm the same in grey.
+/// The difference of two pictures as the outputs `png` and `exr` of `files` (either may be
+/// empty), each in the format its extension names: .exr the absolute difference of every
+/// channel in float; .png, .tif, .tiff, .ppm the largest channel difference amplified so that
+/// one 8-bit step is a quarter of the "inferno" colour map (black where equal), 8-bit; .pgm the
+/// same in grey.
 void write_difference_pictures(OutputFiles& files, const Image& a, const Image& b,
                                const std::string& png, const std::string& exr);
 
