@@ -54,6 +54,10 @@ int run_diff(DiffOptions& o) {
         } catch (const ImageFileError& e) {
             throw UsageError(std::string("-o: ") + e.what());
         }
+        for (const auto& [name, path] : {std::pair{"A", &o.a}, std::pair{"B", &o.b}})
+            if (same_file(o.difference, *path))
+                throw UsageError("-o: '" + o.difference + "' is also image " + name +
+                                 "; name a different file for the difference");
         files.add("-o", o.difference);
     }
     ImageDifference d;

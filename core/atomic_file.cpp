@@ -51,8 +51,9 @@ std::string name_length_problem(const std::string& path, const std::string& dir)
     return "";
 }
 
-/// The same file under two names: equal once made absolute and resolved, or one inode.
-bool same_target(const std::string& a, const std::string& b) {
+}  // namespace
+
+bool same_file(const std::string& a, const std::string& b) {
     std::error_code ea, eb;
     const fs::path ca = fs::weakly_canonical(fs::absolute(a), ea),
                    cb = fs::weakly_canonical(fs::absolute(b), eb);
@@ -60,6 +61,8 @@ bool same_target(const std::string& a, const std::string& b) {
     std::error_code ee;
     return fs::equivalent(a, b, ee) && !ee;
 }
+
+namespace {
 
 /// Flushes `path` to the disk and returns its size; throws the reason.
 off_t sync_file(const std::string& path, int flags) {
@@ -161,7 +164,7 @@ void OutputFiles::add(const std::string& flag, const std::string& path) {
     if (const std::string problem = output_target_problem(path); !problem.empty())
         throw OutputTargetError(flag + ": " + problem);
     for (const Entry& e : entries_)
-        if (same_target(e.target, path))
+        if (same_file(e.target, path))
             throw OutputTargetError(flag + ": " + in_quotes(path) + " is also the file of " +
                                     e.flag + " (" + in_quotes(e.target) +
                                     "); name a different file for each output");

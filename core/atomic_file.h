@@ -36,6 +36,10 @@ struct OutputWriteError : std::runtime_error {
 /// rights (root too), as are names longer than the file system allows.
 std::string output_target_problem(const std::string& path);
 
+/// True when `a` and `b` name one file: equal once made absolute and resolved, or one
+/// inode (hard links).
+bool same_file(const std::string& a, const std::string& b);
+
 /// A temporary name beside `target`: hidden, at most 64 bytes whatever the target's length,
 /// ending in the target's extension (so a library that picks a format by name still can).
 std::string temporary_name_for(const std::string& target);

@@ -248,7 +248,9 @@ TEST_F(OutputIntegrity, TheSameFileNamedTwiceIsBadInput) {
              with(kRender, {"-o", "same.png", "--stats", "./sub/../same.png"}),
              {"compare", "--level", "2", "--size", "8", "--backends", "skiparray", "--json",
               "compare/skiparray.png"},
-             {"compare", "--level", "2", "--size", "8", "--backends", "skiparray,skiparray"}}) {
+             {"compare", "--level", "2", "--size", "8", "--backends", "skiparray,skiparray"},
+             {"diff", "golden.png", "same.png", "-o", "same.png"},
+             {"diff", "same.png", "golden.png", "-o", "./same.png"}}) {
         fs::create_directories(dir_ / "sub");
         const CliRun run = run_cli(dir_, args);
         EXPECT_EQ(run.exit_code, 2) << args.back() << run.err;
