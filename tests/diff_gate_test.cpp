@@ -290,6 +290,14 @@ TEST_F(CompareGate, OnATerminalProgressNamesTheBackendAndHowFarItGot) {
     for (const char* part : {"[1/2] skiparray: building level 4", "[1/2] skiparray: rendering",
                              "[2/2] embree-user: building level 4", "100.0%"})
         EXPECT_NE(seen.find(part), std::string::npos) << part << " in " << seen;
+    const std::string render = "cd '" + dir_.string() + "' && /usr/bin/script -qfc \"'" +
+                               SPHEREFLAKE_CLI +
+                               "' render --level 4 --size 64 --backend embree-spheres "
+                               "--quiet\" /dev/null > tty.txt 2>&1";
+    ASSERT_EQ(std::system(render.c_str()), 0);
+    const std::string rendered = test::read_text(dir_ / "tty.txt");
+    for (const char* part : {"embree-spheres: building level 4", "embree-spheres: rendering"})
+        EXPECT_NE(rendered.find(part), std::string::npos) << part << " in " << rendered;
 }
 
 TEST_F(CompareGate, RegistryToleranceLetsTheDocumentedExamplePassForTheRightReason) {
