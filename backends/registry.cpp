@@ -42,6 +42,12 @@ BackendInfo embree_entry(std::string key, std::string description, std::string o
                        &B::estimate_bytes, std::move(create),      std::move(oracle)};
 }
 
+/// `info` with compare's tolerance against the default backend.
+BackendInfo with_tolerance(BackendInfo info, CompareTolerance tolerance) {
+    info.tolerance_vs_default = tolerance;
+    return info;
+}
+
 std::pair<std::string_view, std::string> split_spec(std::string_view spec) {
     const auto colon = spec.find(':');
     if (colon == std::string_view::npos) return {spec, ""};
@@ -67,18 +73,30 @@ std::span<const BackendInfo> backend_registry() {
                          "stackless skip-array walk in float: 16-byte nodes, tight per-depth "
                          "bounds, robust sphere test",
                          kMaxFlakeLevel, "bruteforce"),
-        entry<SkipArray2005>("skiparray-2005",
-                             "the 2005 program's 72-byte double skip array, bit-exact with "
-                             "its pictures",
-                             kMaxFlakeLevel, "bruteforce-2005"),
+        // Differs from the default backend (bit-identical to skiparray) by design: double
+        // arithmetic, the 2005 shadow rule. Pixels over 16/255 (the float budget of
+        // reproducibility.md), measured with `compare --backends skiparray,skiparray-2005`
+        // then `diff --fail 0.0627`, 4 spp: at 1024^2 levels 1-4 0%, 5 0.0002%, 6 0.049%,
+        // 7 0.79%, 8 1.61%, 9 1.98%; at 512^2 level 9 2.00%, at 256^2 2.06%. Allowed: 2.5%.
+        with_tolerance(entry<SkipArray2005>("skiparray-2005",
+                                            "the 2005 program's 72-byte double skip array, "
+                                            "bit-exact with its pictures",
+                                            kMaxFlakeLevel, "bruteforce-2005"),
+                       {0.0627, 2.5}),
         embree_entry<EmbreeUser>("embree-user",
                                  "Embree user geometry calling the shared robust sphere test "
                                  "(bit-identical to skiparray)",
                                  "bruteforce"),
-        embree_entry<EmbreeSpheres>("embree-spheres",
-                                    "Embree's built-in spheres and its own intersector "
-                                    "(what a user would pick instead)",
-                                    ""),
+        // Embree's own intersector now and then picks another sphere. Pixels over 16/255,
+        // measured as for skiparray-2005 at 1024^2, 4 spp: levels 1-3, 5, 6 0%; 4 and 7
+        // 0.0001% (1 pixel), 8 0.0001%, 9 0.0003% (3 pixels; 5 differ at all, by at most
+        // 0.106). Allowed: 0.01% (104 pixels at 1024^2, none at 64^2).
+        with_tolerance(embree_entry<EmbreeSpheres>("embree-spheres",
+                                                   "Embree's built-in spheres and its own "
+                                                   "intersector (what a user would pick "
+                                                   "instead)",
+                                                   ""),
+                       {0.0627, 0.01}),
         bvh::registry_entry<bvh::Bvh2>(
             "bvh2",
             "generic binary SAH BVH built by Embree's builder, 32-byte nodes, "

@@ -73,9 +73,7 @@ std::optional<TraversalCounts> count_work(const Backend& backend, const std::vec
         const auto c = backend.count_traversal(
             std::span(rays).subspan(b, std::min(kBatch, rays.size() - b)), any_hit);
         std::lock_guard lock(mutex);
-        total.rays += c->rays, total.nodes += c->nodes, total.sphere_tests += c->sphere_tests;
-        total.bound_tests += c->bound_tests, total.packets += c->packets;
-        total.packet_nodes += c->packet_nodes;
+        total += *c;
     });
     return total;
 }

@@ -80,13 +80,22 @@ struct Row {
     Verdict verdict = Verdict::kPass;
 };
 
-/// The registry's measured tolerance where the reference is the default backend and
-/// --fail/--fail-percent were not given; otherwise the options'.
+/// True when `spec`'s pictures are the default backend's, bit for bit: it is the default, or
+/// is held to the same oracle (flake-wide, skiparray, embree-user, the bvh layouts).
+bool pictures_are_the_defaults(const std::string& spec) {
+    const std::string& oracle = find_backend(spec)->oracle;
+    return spec == kDefaultBackend ||
+           (!oracle.empty() && oracle == find_backend(kDefaultBackend)->oracle);
+}
+
+/// The registry's measured tolerance where the reference draws the default backend's
+/// pictures and --fail/--fail-percent were not given; otherwise the options'.
 void choose_tolerance(const CompareOptions& o, const std::string& reference, Row& row) {
     row.tolerance = o.tolerance;
     row.tolerance_source = "options";
     const BackendInfo* info = find_backend(row.backend);
-    if (o.tolerance_given || reference != kDefaultBackend || !info->tolerance_vs_default)
+    if (o.tolerance_given || !pictures_are_the_defaults(reference) ||
+        !info->tolerance_vs_default)
         return;
     row.tolerance.fail = info->tolerance_vs_default->fail;
     row.tolerance.fail_percent = info->tolerance_vs_default->fail_percent;

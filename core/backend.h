@@ -40,6 +40,12 @@ struct TraversalCounts {
     std::uint64_t bound_tests = 0;   ///< ray-bound tests (lanes of a wide test each count)
     std::uint64_t packets = 0;       ///< packets walked (0 for one-ray walks)
     std::uint64_t packet_nodes = 0;  ///< node visits counted once per packet
+
+    TraversalCounts& operator+=(const TraversalCounts& o) {
+        rays += o.rays, nodes += o.nodes, sphere_tests += o.sphere_tests;
+        bound_tests += o.bound_tests, packets += o.packets, packet_nodes += o.packet_nodes;
+        return *this;
+    }
 };
 
 class Backend {

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include <tbb/blocked_range2d.h>
+#include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
 
 #include "core/shading.h"
@@ -45,22 +47,22 @@ bool backend_has_cost(const Backend& backend, CostKind kind) {
 
 namespace {
 
-/// One pixel: its primary rays, the shadow rays of its lit hits, and what they cost.
-struct PixelTracer {
+/// A block of pixels: their primary rays as one batch, then the shadow rays of the lit hits
+/// as another, as the renderer traces a tile.
+struct BlockTracer {
     const Backend& backend;
     const Camera& camera;
-    CostKind kind;
+    int spp;
     std::vector<Ray> primary, shadow;
     std::vector<Hit> hits;
     std::vector<std::uint8_t> blocked;
 
-    static double work(const TraversalCounts& c, CostKind kind) {
-        return kind == CostKind::kNodes ? double(c.nodes) : double(c.sphere_tests);
-    }
-
-    float cost(int row, int column, int spp) {
+    /// Traces rows [row0, row1) x columns [col0, col1); returns the TSC cycles it took.
+    std::uint64_t trace(int row0, int row1, int col0, int col1) {
         primary.clear();
-        for (int s = 0; s < spp; ++s) primary.push_back(camera.primary_ray(row, column, s));
+        for (int i = row0; i < row1; ++i)
+            for (int j = col0; j < col1; ++j)
+                for (int s = 0; s < spp; ++s) primary.push_back(camera.primary_ray(i, j, s));
         hits.resize(primary.size());
         const std::uint64_t start = __rdtsc();
         backend.intersect(primary, hits);
@@ -70,13 +72,18 @@ struct PixelTracer {
                 shadow.push_back(shadow_ray(primary[k], hits[k], backend.shadow_rule()));
         blocked.resize(shadow.size());
         backend.occluded(shadow, blocked);
-        const std::uint64_t cycles = __rdtsc() - start;
-        if (kind == CostKind::kCycles) return float(cycles);
-        // The work, from the backend's counting walk over the same rays (untimed).
-        return float(work(*backend.count_traversal(primary, false), kind) +
-                     work(*backend.count_traversal(shadow, true), kind));
+        return __rdtsc() - start;
+    }
+
+    /// The counting walk over the rays the last trace() shot (untimed).
+    TraversalCounts counts() const {
+        TraversalCounts c = *backend.count_traversal(primary, false);
+        c += *backend.count_traversal(shadow, true);
+        return c;
     }
 };
+
+constexpr int kTile = 16;  // the renderer's tile side
 
 }  // namespace
 
@@ -89,12 +96,36 @@ CostMap cost_map(const Backend& backend, const View& view, CostKind kind) {
                 std::vector<float>(std::size_t(view.width) * std::size_t(view.height))};
     const Camera camera(view);
     tbb::parallel_for(0, view.height, [&](int row) {
-        PixelTracer tracer{backend, camera, kind, {}, {}, {}, {}};
-        for (int column = 0; column < view.width; ++column)
+        BlockTracer tracer{backend, camera, view.spp, {}, {}, {}, {}};
+        for (int column = 0; column < view.width; ++column) {
+            const std::uint64_t cycles = tracer.trace(row, row + 1, column, column + 1);
+            double cost = double(cycles);
+            if (kind != CostKind::kCycles) {
+                const TraversalCounts c = tracer.counts();
+                cost = kind == CostKind::kNodes ? double(c.nodes)
+                                                : double(c.bound_tests + c.sphere_tests);
+            }
             map.value[std::size_t(row) * std::size_t(view.width) + std::size_t(column)] =
-                tracer.cost(row, column, view.spp);
+                float(cost);
+        }
     });
     return map;
+}
+
+std::optional<TraversalCounts> count_view(const Backend& backend, const View& view) {
+    if (!backend.count_traversal({}, false)) return std::nullopt;
+    const Camera camera(view);
+    tbb::combinable<TraversalCounts> totals;
+    tbb::parallel_for(tbb::blocked_range2d<int>(0, view.height, kTile, 0, view.width, kTile),
+                      [&](const tbb::blocked_range2d<int>& tile) {
+                          BlockTracer tracer{backend, camera, view.spp, {}, {}, {}, {}};
+                          tracer.trace(tile.rows().begin(), tile.rows().end(),
+                                       tile.cols().begin(), tile.cols().end());
+                          totals.local() += tracer.counts();
+                      });
+    TraversalCounts total;
+    totals.combine_each([&](const TraversalCounts& c) { total += c; });
+    return total;
 }
 
 }  // namespace sphereflake

@@ -16,7 +16,7 @@ namespace sphereflake {
 enum class CostKind {
     kCycles,  ///< time-stamp-counter cycles to trace the pixel's primary and shadow rays
     kNodes,   ///< nodes (or families) visited by them
-    kTests,   ///< bound and sphere tests made for them
+    kTests,   ///< bound tests and sphere tests made for them
 };
 
 /// "cycles", "nodes", "tests"; nullopt for anything else.
@@ -44,5 +44,10 @@ bool backend_has_cost(const Backend& backend, CostKind kind);
 /// so absolute values include per-batch overhead that a render amortises; compare pixels and
 /// backends, not totals. Throws std::invalid_argument when the backend has no such cost.
 CostMap cost_map(const Backend& backend, const View& view, CostKind kind);
+
+/// The work of the whole default view, traced as the renderer traces it (tiles of 16 x 16
+/// pixels: their primary rays as one batch, the shadow rays of the lit hits as another),
+/// by the backend's counting walk (`render --count`); nullopt where it does not count.
+std::optional<TraversalCounts> count_view(const Backend& backend, const View& view);
 
 }  // namespace sphereflake
