@@ -18,6 +18,7 @@ struct CompareOptions {
     bool tolerance_given = false;  ///< --fail or --fail-percent: overrides the registry
     std::string json_path;
     bool quiet = false;
+    std::string heatmap;  ///< --heatmap KIND: a cost picture per backend, one shared scale
 };
 
 struct DiffOptions {

@@ -1,6 +1,7 @@
 // sphereflake compare: the same view through several backends, compared pixel by pixel with
 // the first, each against its own tolerance.
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -15,6 +16,8 @@
 #include "cli/progress.h"
 #include "cli/render_job.h"
 #include "core/atomic_file.h"
+#include "core/cost_image.h"
+#include "core/cost_map.h"
 #include "core/image_io.h"
 #include "core/renderer.h"
 
@@ -74,6 +77,8 @@ struct Row {
     Tolerance tolerance;
     std::string tolerance_source;  ///< "options" or "registry"
     std::string picture, difference_png, difference_exr;
+    std::string heatmap_png, heatmap_exr;  ///< empty: no cost picture for this backend
+    CostMap heatmap;
     BuildStats build;
     RenderStats render;
     ImageDifference difference;
@@ -174,7 +179,16 @@ void prepare_out_dir(const std::string& dir) {
                          (error ? ": " + error.message() : ""));
 }
 
-/// Renders one row's backend; the structure is freed before the next backend is built.
+/// --heatmap: which kind, refused up front when unknown.
+std::optional<CostKind> heatmap_kind(const CompareOptions& o) {
+    if (o.heatmap.empty()) return std::nullopt;
+    const auto kind = parse_cost_kind(o.heatmap);
+    if (!kind) throw UsageError("--heatmap: '" + o.heatmap + "' is not one of " + kCostKinds);
+    return kind;
+}
+
+/// Renders one row's backend (and its cost picture, with --heatmap); the structure is
+/// freed before the next backend is built.
 Image render_row(const CompareOptions& o, Row& row, TerminalProgress& progress,
                  const std::string& position) {
     const std::string name = position + " " + row.backend;
@@ -189,7 +203,41 @@ Image render_row(const CompareOptions& o, Row& row, TerminalProgress& progress,
             : render(*backend, o.render.view);
     row.build = backend->stats();
     row.render = result.stats;
+    if (!row.heatmap_png.empty()) {
+        progress.stage(name + ": tracing the cost of every pixel");
+        row.heatmap = cost_map(*backend, o.render.view, *parse_cost_kind(o.heatmap));
+    }
     return std::move(result.image);
+}
+
+/// The cost pictures of every row that has one, on the scale of the costliest, so that two
+/// layouts can be looked at side by side.
+void write_heatmaps(OutputFiles& files, const std::vector<Row>& rows) {
+    float top = 0;
+    for (const Row& r : rows)
+        if (!r.heatmap_png.empty()) top = std::max(top, r.heatmap.scale_top());
+    for (const Row& r : rows) {
+        if (r.heatmap_png.empty()) continue;
+        const CostMap& map = r.heatmap;
+        files.write(
+            r.heatmap_png, [&](const std::string& t) { write_cost_png(map, top, t); },
+            [&](const std::string& t) {
+                verify_image_file(t, map.width, cost_png_height(map));
+            });
+        files.write(
+            r.heatmap_exr, [&](const std::string& t) { write_cost_exr(map, t); },
+            [&](const std::string& t) { verify_image_file(t, map.width, map.height); });
+    }
+}
+
+/// One line per backend without a cost picture of the kind asked for.
+void print_heatmap_gaps(const CompareOptions& o, const std::vector<Row>& rows) {
+    for (const Row& r : rows)
+        if (r.heatmap_png.empty())
+            std::printf(
+                "no %s picture for %s: it does not count its walk (cycles works for "
+                "every backend)\n",
+                o.heatmap.c_str(), r.backend.c_str());
 }
 
 }  // namespace
@@ -218,6 +266,15 @@ int run_compare(CompareOptions& o) {
             files.add("--out-dir", row.difference_png);
             files.add("--out-dir", row.difference_exr);
         }
+        // Cost pictures where the backend has the kind (cycles: all; work: the layouts
+        // that count their walk); the others are named in the summary.
+        if (const auto kind = heatmap_kind(o);
+            kind && backend_has_cost(*create_backend(spec), *kind)) {
+            row.heatmap_png = stem.string() + "-heat-" + o.heatmap + ".png";
+            row.heatmap_exr = stem.string() + "-heat-" + o.heatmap + ".exr";
+            files.add("--heatmap", row.heatmap_png);
+            files.add("--heatmap", row.heatmap_exr);
+        }
         rows.push_back(row);
     }
     for (const std::string& spec : specs)
@@ -243,12 +300,14 @@ int run_compare(CompareOptions& o) {
                                       row.difference_exr);
         all_within = all_within && row.verdict != Verdict::kFail;
     }
+    write_heatmaps(files, rows);
     progress.clear();
     if (!o.json_path.empty()) files.write_text(o.json_path, table_json(o, rows).dump(2) + "\n");
     files.commit();
     if (!o.quiet) {
         print_tolerance_line(o, rows);
         print_table(rows);
+        if (!o.heatmap.empty()) print_heatmap_gaps(o, rows);
     }
     return all_within ? kExitOk : kExitDifferent;
 }

@@ -49,6 +49,10 @@ int main(int argc, char** argv) {
     add_tolerance_options(*compare_cmd, compare.tolerance);
     compare_cmd->add_option("--json", compare.json_path, "Also write the table as JSON");
     compare_cmd->add_flag("--quiet", compare.quiet, "Print no table");
+    compare_cmd->add_option("--heatmap", compare.heatmap,
+                            std::string("Also a cost picture per backend (") +
+                                sphereflake::kCostKinds +
+                                "), all on one colour scale, into --out-dir");
 
     DiffOptions diff;
     CLI::App* diff_cmd =

@@ -88,10 +88,18 @@ void add_render_options(CLI::App& command, RenderOptions& o) {
         ->check(CLI::Validator(
             [](std::string& spec) -> std::string { return check_backend_spec(spec); }, ""))
         ->capture_default_str();
-    command.add_option("-o,--output", o.output, "Image file: .png .pgm .ppm .tif .exr")
-        ->capture_default_str();
+    command.add_option("-o,--output", o.output,
+                       "Image file: .png .pgm .ppm .tif .exr (default flake.png; with "
+                       "--heatmap a .png, default heatmap-KIND.png)");
     command.add_option("--stats", o.stats_path, "Also write the summary as JSON to this file");
     command.add_flag("--quiet", o.quiet, "Print nothing after the render");
+    command.add_flag("--count", o.count,
+                     "Also count the walk's work per ray (nodes, bound and sphere tests) in a "
+                     "separate, untimed pass: summary and --stats");
+    command.add_option("--heatmap", o.heatmap,
+                       std::string("Write a cost picture instead of the image: ") + kCostKinds +
+                           " per pixel, false colour with its scale (-o FILE.png) and raw "
+                           "values beside it (FILE.exr)");
 }
 
 void parse_size(const std::string& text, View& view) {
@@ -144,6 +152,39 @@ void finish_render_options(RenderOptions& o) {
         throw UsageError("--level: backend '" + o.backend + "' takes levels 1 to " +
                          std::to_string(backend->max_level) + ", got " +
                          std::to_string(o.level));
+    if (!o.heatmap.empty()) {
+        o.heatmap_kind = parse_cost_kind(o.heatmap);
+        if (!o.heatmap_kind)
+            throw UsageError("--heatmap: '" + o.heatmap + "' is not one of " + kCostKinds);
+        if (o.output.empty()) o.output = "heatmap-" + o.heatmap + ".png";
+        if (!ends_with_png(o.output))
+            throw UsageError(
+                "--heatmap: -o must name a .png file (the raw values go beside "
+                "it as .exr), got '" +
+                o.output + "'");
+    }
+    if (o.output.empty()) o.output = "flake.png";
+    // The walk's work exists only where the backend counts it (not in Embree).
+    const bool needs_counts =
+        o.count || (o.heatmap_kind && *o.heatmap_kind != CostKind::kCycles);
+    if (needs_counts && !create_backend(o.backend)->count_traversal({}, false))
+        throw UsageError(std::string(o.count ? "--count" : "--heatmap " + o.heatmap) +
+                         ": backend '" + o.backend +
+                         "' does not count its walk; the project's layouts do (" +
+                         counting_backend_keys() + "); --heatmap cycles works for all");
+}
+
+bool ends_with_png(const std::string& path) {
+    return path.size() > 4 && (path.compare(path.size() - 4, 4, ".png") == 0 ||
+                               path.compare(path.size() - 4, 4, ".PNG") == 0);
+}
+
+std::string counting_backend_keys() {
+    std::string keys;
+    for (const BackendInfo& info : backend_registry())
+        if (info.create("")->count_traversal({}, false))
+            keys += (keys.empty() ? "" : ", ") + info.key;
+    return keys;
 }
 
 }  // namespace sphereflake::cli

@@ -2,12 +2,14 @@
 // The options shared by the commands, and their checks: each bad value is a UsageError that
 // names the flag and what is allowed.
 
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
 #include "backends/registry.h"
 #include "core/camera.h"
+#include "core/cost_map.h"
 #include "core/image_compare.h"
 
 namespace sphereflake::cli {
@@ -19,10 +21,13 @@ struct RenderOptions {
     std::string size = "1024";
     View view;
     std::string backend = std::string(kDefaultBackend);
-    int threads = 0;  ///< 0: all cores
-    std::string output = "flake.png";
+    int threads = 0;     ///< 0: all cores
+    std::string output;  ///< -o; empty: flake.png, or heatmap-KIND.png with --heatmap
     std::string stats_path;
     bool quiet = false;
+    bool count = false;   ///< --count: the walk's work, from a separate untimed pass
+    std::string heatmap;  ///< --heatmap KIND: a cost picture instead of the image
+    std::optional<CostKind> heatmap_kind;  ///< parsed from `heatmap`
 };
 
 /// Adds --level to `command`, bound to `level`, accepting 1 to kMaxFlakeLevel.
@@ -34,11 +39,18 @@ void add_view_options(CLI::App& command, RenderOptions& options);
 /// Adds --fail and --fail-percent (idiff's meaning).
 void add_tolerance_options(CLI::App& command, Tolerance& tolerance);
 
-/// Adds the render options (level, size, spp, backend, threads, -o, --stats, --quiet).
+/// Adds the render options (level, size, spp, backend, threads, -o, --stats, --quiet,
+/// --count, --heatmap).
 void add_render_options(CLI::App& command, RenderOptions& options);
 
 /// Checks what CLI11 cannot check alone and fills `options.view`; throws UsageError.
 void finish_render_options(RenderOptions& options);
+
+/// True for a name ending in .png (either case).
+bool ends_with_png(const std::string& path);
+
+/// "flake-wide, skiparray, ...": the backends that count their walk (--count, --heatmap).
+std::string counting_backend_keys();
 
 /// Parses "W" or "WxH" with both sides in 1..kMaxImageSide; throws UsageError.
 void parse_size(const std::string& text, View& view);

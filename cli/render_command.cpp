@@ -14,6 +14,8 @@
 #include "cli/progress.h"
 #include "cli/render_job.h"
 #include "core/atomic_file.h"
+#include "core/cost_image.h"
+#include "core/cost_map.h"
 #include "core/image_io.h"
 #include "core/renderer.h"
 
@@ -69,6 +71,77 @@ void print_summary(const RenderOptions& o, int threads, const BuildStats& build,
     std::printf("  wrote       %s\n", o.output.c_str());
 }
 
+/// Where the raw values of a cost picture go: FILE.png -> FILE.exr.
+std::string raw_values_path(const std::string& png) {
+    return png.substr(0, png.size() - 4) + ".exr";
+}
+
+nlohmann::ordered_json counts_json(const TraversalCounts& c) {
+    const double rays = c.rays ? double(c.rays) : 1.0;
+    nlohmann::ordered_json out = {
+        {"rays", c.rays},
+        {"nodes", c.nodes},
+        {"bound_tests", c.bound_tests},
+        {"sphere_tests", c.sphere_tests},
+        {"nodes_per_ray", double(c.nodes) / rays},
+        {"bound_tests_per_ray", double(c.bound_tests) / rays},
+        {"sphere_tests_per_ray", double(c.sphere_tests) / rays},
+    };
+    if (c.packets) {
+        out["packets"] = c.packets;
+        out["nodes_per_packet"] = double(c.packet_nodes) / double(c.packets);
+    }
+    return out;
+}
+
+void print_counts(const TraversalCounts& c) {
+    const double rays = c.rays ? double(c.rays) : 1.0;
+    std::printf("  work        %.2f nodes, %.2f bound tests, %.2f sphere tests per ray",
+                double(c.nodes) / rays, double(c.bound_tests) / rays,
+                double(c.sphere_tests) / rays);
+    if (c.packets) std::printf("; %.2f nodes per packet", double(c.packet_nodes) / c.packets);
+    std::printf("\n");
+}
+
+/// --heatmap: the cost picture and its raw values instead of the image.
+int run_heatmap(const RenderOptions& o, OutputFiles& files, const Backend& backend,
+                TerminalProgress& progress, int threads) {
+    const std::string exr = raw_values_path(o.output);
+    progress.stage(o.backend + ": tracing the cost of every pixel");
+    const CostMap map = cost_map(backend, o.view, *o.heatmap_kind);
+    progress.stage(o.backend + ": writing " + o.output);
+    files.write(
+        o.output, [&](const std::string& t) { write_cost_png(map, map.scale_top(), t); },
+        [&](const std::string& t) { verify_image_file(t, map.width, cost_png_height(map)); });
+    files.write(
+        exr, [&](const std::string& t) { write_cost_exr(map, t); },
+        [&](const std::string& t) { verify_image_file(t, map.width, map.height); });
+    const double mean = map.mean();
+    if (!o.stats_path.empty()) {
+        const BuildStats& build = backend.stats();
+        const nlohmann::ordered_json stats = {
+            {"backend", o.backend},  {"isa", backend.isa()},
+            {"level", o.level},      {"spheres", build.sphere_count},
+            {"width", o.view.width}, {"height", o.view.height},
+            {"spp", o.view.spp},     {"threads", threads},
+            {"heatmap", o.heatmap},  {"unit", map.unit()},
+            {"max", map.max()},      {"mean", mean},
+            {"output", o.output},    {"raw_values", exr},
+        };
+        files.write_text(o.stats_path, stats.dump(2) + "\n");
+    }
+    files.commit();
+    progress.clear();
+    if (!o.quiet)
+        std::printf(
+            "sphereflake render --heatmap %s: level %d, %dx%d, %d spp, backend %s\n"
+            "  %s: max %.6g, mean %.6g\n  wrote       %s, %s\n",
+            o.heatmap.c_str(), o.level, o.view.width, o.view.height, o.view.spp,
+            o.backend.c_str(), map.unit().c_str(), double(map.max()), mean, o.output.c_str(),
+            exr.c_str());
+    return kExitOk;
+}
+
 }  // namespace
 
 int run_render(RenderOptions& o) {
@@ -81,6 +154,7 @@ int run_render(RenderOptions& o) {
         throw UsageError(std::string("-o: ") + e.what());
     }
     files.add("-o", o.output);
+    if (o.heatmap_kind) files.add("--heatmap", raw_values_path(o.output));
     if (!o.stats_path.empty()) files.add("--stats", o.stats_path);
     check_memory(*find_backend(o.backend), o.level, o.view);
 
@@ -92,24 +166,33 @@ int run_render(RenderOptions& o) {
     progress.stage(o.backend + ": building level " + std::to_string(o.level));
     std::unique_ptr<Backend> backend = create_backend(o.backend);
     backend->build(o.level);
+    if (o.heatmap_kind) return run_heatmap(o, files, *backend, progress, threads);
     progress.label(o.backend);
     const RenderResult result =
         progress.active()
             ? render(*backend, o.view,
                      [&](auto done, auto total) { progress.rendered(done, total); })
             : render(*backend, o.view);
+    std::optional<TraversalCounts> counts;
+    if (o.count) {
+        progress.stage(o.backend + ": counting the walk's work (untimed)");
+        counts = count_view(*backend, o.view);
+    }
     progress.stage(o.backend + ": writing " + o.output);
 
     // Both files are written and checked before either replaces anything.
     write_image(files, result.image, o.output);
-    if (!o.stats_path.empty())
-        files.write_text(
-            o.stats_path,
-            stats_json(o, threads, backend->stats(), result.stats, backend->isa()).dump(2) +
-                "\n");
+    if (!o.stats_path.empty()) {
+        auto stats = stats_json(o, threads, backend->stats(), result.stats, backend->isa());
+        if (counts) stats["counts"] = counts_json(*counts);
+        files.write_text(o.stats_path, stats.dump(2) + "\n");
+    }
     files.commit();
     progress.clear();
-    if (!o.quiet) print_summary(o, threads, backend->stats(), result.stats, backend->isa());
+    if (!o.quiet) {
+        print_summary(o, threads, backend->stats(), result.stats, backend->isa());
+        if (counts) print_counts(*counts);
+    }
     return kExitOk;
 }
 

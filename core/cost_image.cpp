@@ -34,10 +34,14 @@ std::string number(float v) {
 
 }  // namespace
 
+int cost_png_height(const CostMap& map) {
+    return map.height + kBand;
+}
+
 void write_cost_png(const CostMap& map, float scale_max, const std::string& path) {
     const float scale = scale_max > 0 ? scale_max : 1.0f;
     // Values scaled to [0, 1] above a ramp of the same range, then coloured together.
-    const int width = std::max(map.width, 160), height = map.height + kBand;
+    const int width = map.width, height = cost_png_height(map);
     OIIO::ImageBuf scaled(OIIO::ImageSpec(width, height, 1, OIIO::TypeDesc::FLOAT));
     for (int y = 0; y < map.height; ++y)
         for (int x = 0; x < map.width; ++x) {

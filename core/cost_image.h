@@ -14,6 +14,9 @@ namespace sphereflake {
 /// the unit. Several maps written with one scale_max can be set side by side.
 void write_cost_png(const CostMap& map, float scale_max, const std::string& path);
 
+/// The height of the picture write_cost_png() makes: the map's, plus the band of its scale.
+int cost_png_height(const CostMap& map);
+
 /// The raw values, one float channel "Y", the unit in the "ImageDescription" metadata.
 void write_cost_exr(const CostMap& map, const std::string& path);
 

@@ -36,6 +36,20 @@ float CostMap::max() const {
     return value.empty() ? 0.0f : *std::max_element(value.begin(), value.end());
 }
 
+float CostMap::scale_top() const {
+    if (kind != CostKind::kCycles || value.empty()) return max();
+    std::vector<float> sorted = value;
+    const auto at = sorted.begin() + std::ptrdiff_t(double(sorted.size() - 1) * 0.995);
+    std::nth_element(sorted.begin(), at, sorted.end());
+    return *at;
+}
+
+double CostMap::mean() const {
+    double sum = 0;
+    for (float v : value) sum += v;
+    return value.empty() ? 0.0 : sum / double(value.size());
+}
+
 std::string CostMap::unit() const {
     return kind == CostKind::kCycles ? "TSC cycles per pixel"
                                      : std::string(to_string(kind)) + " per pixel";

@@ -31,6 +31,10 @@ struct CostMap {
     std::vector<float> value;
 
     float max() const;
+    double mean() const;
+    /// The top of a picture's colour scale: the maximum for work; for cycles the 99.5th
+    /// percentile, since a pixel whose thread was preempted costs a thousand others.
+    float scale_top() const;
     /// "TSC cycles per pixel", "nodes per pixel", "tests per pixel".
     std::string unit() const;
 };

@@ -20,6 +20,7 @@ add_executable(sphereflake_test
     embree_test.cpp
     flake_wide_test.cpp
     generator_test.cpp
+    heatmap_cli_test.cpp
     image_io_test.cpp
     output_integrity_test.cpp
     reference_image_test.cpp
