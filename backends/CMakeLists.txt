@@ -1,10 +1,13 @@
 # One target per backend, named after its key; the registry links them all.
-add_library(sphereflake_skiparray STATIC skiparray/skiparray.cpp)
 add_library(sphereflake_skiparray_2005 STATIC skiparray-2005/skiparray_2005.cpp)
 add_library(sphereflake_bruteforce STATIC bruteforce/bruteforce.cpp)
 # What the SIMD layouts share: ISA choice, lanes, the lane-wise sphere test.
 include(common/isa_variants.cmake)
 add_library(sphereflake_simd_common STATIC common/isa.cpp)
+
+add_library(sphereflake_skiparray STATIC skiparray/skiparray.cpp)
+sphereflake_isa_variants(sphereflake_skiparray skip_kernels skiparray/skip_walk.cpp)
+target_link_libraries(sphereflake_skiparray PUBLIC sphereflake_simd_common)
 
 add_library(sphereflake_flake_wide STATIC flake-wide/flake_wide.cpp)
 sphereflake_isa_variants(sphereflake_flake_wide wide_kernels flake-wide/wide_walk.cpp)

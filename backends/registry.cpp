@@ -60,10 +60,16 @@ std::span<const BackendInfo> backend_registry() {
                 return std::make_unique<FlakeWide>(options);
             },
             "bruteforce"},
-        entry<SkipArray>("skiparray",
-                         "stackless skip-array walk in float: 16-byte nodes, tight per-depth "
-                         "bounds, robust sphere test",
-                         kMaxFlakeLevel, "bruteforce"),
+        BackendInfo{"skiparray",
+                    "stackless skip-array walk in float: 16-byte nodes, tight per-depth "
+                    "bounds, robust sphere test; isa=" +
+                        std::string(isa_name(best_isa())) +
+                        " (this CPU: " + supported_isa_names() + ")",
+                    kMaxFlakeLevel, &SkipArray::estimate_bytes,
+                    [](const std::string& options) -> std::unique_ptr<Backend> {
+                        return std::make_unique<SkipArray>(options);
+                    },
+                    "bruteforce"},
         entry<SkipArray2005>("skiparray-2005",
                              "the 2005 program's 72-byte double skip array, bit-exact with "
                              "its pictures",

@@ -20,6 +20,7 @@ add_executable(sphereflake_test
     image_io_test.cpp
     reference_image_test.cpp
     render_test.cpp
+    skiparray_isa_test.cpp
     random_rays.cpp
     test_support.cpp)
 target_link_libraries(sphereflake_test PRIVATE

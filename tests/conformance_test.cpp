@@ -101,6 +101,9 @@ std::vector<ConformanceCase> conformance_cases() {
     // flake-wide's walks at every ISA this machine runs (the default spec covers the widest).
     for (const std::string& spec : test::flake_wide_specs())
         for (int level = 1; level <= 5; ++level) cases.push_back({spec, level});
+    // skiparray's packet walk at every ISA this machine runs.
+    for (const std::string& spec : test::skiparray_specs())
+        for (int level = 1; level <= 5; ++level) cases.push_back({spec, level});
     return cases;
 }
 

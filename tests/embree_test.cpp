@@ -47,7 +47,7 @@ TEST(Embree, OptionsAreCheckedAndListed) {
     EXPECT_NE(check_backend_spec("embree-user:quality=best").find("quality=low|medium|high"),
               std::string::npos);
     EXPECT_NE(check_backend_spec("embree-user:fast").find("'fast'"), std::string::npos);
-    EXPECT_NE(check_backend_spec("skiparray:compact").find("takes no options"),
+    EXPECT_NE(check_backend_spec("bruteforce:compact").find("takes no options"),
               std::string::npos);
     EXPECT_NE(check_backend_spec("embree-user:path=32").find("path=1|4|8|16|stream"),
               std::string::npos);

@@ -1,0 +1,52 @@
+#pragma once
+// The skip array's data, shared by the backend (which builds it) and its packet walks,
+// compiled once per ISA (which only read it). Plain data, so every variant sees one layout.
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include <glm/vec3.hpp>
+
+#include "core/backend.h"
+#include "core/flake.h"
+
+namespace sphereflake {
+
+/// One node: 16 bytes. Every node of one depth shares radius, bound and skip (the flake is
+/// a complete tree with one radius per depth), so those live in a per-depth table.
+struct alignas(16) SkipNode {
+    glm::vec3 center;     // 12: centre of the sphere and of its subtree's bound
+    std::uint32_t depth;  //  4: row of the per-depth table (radius, bound, skip)
+};
+static_assert(sizeof(SkipNode) == 16);
+
+/// What every node of one depth shares.
+struct SkipDepth {
+    float radius;        ///< sphere radius, rounded to nearest
+    float radius_sq;     ///< radius * radius, as the sphere test computes it
+    float bound_sq;      ///< squared bound radius, padded to stay conservative; 0 for leaves
+    std::uint32_t skip;  ///< slots to the next subtree: the exact subtree size
+};
+
+namespace skip {
+
+struct SkipScene {
+    const SkipNode* nodes = nullptr;
+    std::uint64_t count = 0;
+    std::array<SkipDepth, kMaxFlakeLevel> depths{};
+};
+
+/// The walks of one ISA variant.
+struct SkipKernels {
+    void (*intersect)(const SkipScene&, std::span<const Ray>, std::span<Hit>);
+    void (*occluded)(const SkipScene&, std::span<const Ray>, std::span<std::uint8_t>);
+    void (*count)(const SkipScene&, std::span<const Ray>, bool any_hit, TraversalCounts&);
+};
+
+SkipKernels skip_kernels_sse2();
+SkipKernels skip_kernels_avx2();
+SkipKernels skip_kernels_avx512();
+
+}  // namespace skip
+}  // namespace sphereflake
