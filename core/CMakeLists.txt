@@ -5,7 +5,6 @@ add_library(sphereflake_core STATIC
     cost_image.cpp
     cost_map.cpp
     flake.cpp
-    float_ray.cpp
     image.cpp
     image_compare.cpp
     image_io.cpp

@@ -31,10 +31,4 @@ Camera::Camera(const View& view) : view_(view) {
         offsets_.emplace_back(g.x * 0.5 - w / 2.0, g.y * 0.5 - h / 2.0, 0.0);
 }
 
-Ray Camera::primary_ray(int row, int column, int sample) const {
-    const glm::dvec3 base(column, (view_.height - 1) - row,
-                          std::max(view_.width, view_.height));
-    return Ray{eye_, normalize(base + offsets_[static_cast<std::size_t>(sample)])};
-}
-
 }  // namespace sphereflake

@@ -1,11 +1,14 @@
 #pragma once
 // The 2005 camera and its rotated-grid supersampling, generalised to 1, 4 and 16 samples.
 
+#include <algorithm>
+#include <cstddef>
 #include <vector>
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "core/exact_math.h"
 #include "core/ray.h"
 
 namespace sphereflake {
@@ -34,7 +37,13 @@ class Camera {
     explicit Camera(const View& view);
 
     const glm::dvec3& eye() const { return eye_; }
-    Ray primary_ray(int row, int column, int sample) const;
+    /// Inline: the renderer asks for one per sample, and the call measured more than the
+    /// arithmetic (docs/layouts.md).
+    Ray primary_ray(int row, int column, int sample) const {
+        const glm::dvec3 base(column, (view_.height - 1) - row,
+                              std::max(view_.width, view_.height));
+        return Ray{eye_, normalize(base + offsets_[static_cast<std::size_t>(sample)])};
+    }
 
   private:
     View view_;

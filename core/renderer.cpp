@@ -23,6 +23,7 @@ constexpr int kTileSize = 16;
 struct TileTracer {
     const Backend* backend;
     const Camera* camera;
+    glm::dvec3 light;
     const View* view;
     Image* image;
 
@@ -34,23 +35,26 @@ struct TileTracer {
 
     std::uint64_t trace(int row0, int row1, int col0, int col1) {
         const int spp = view->spp;
-        primary.clear();
+        // Written in place: push_back's capacity check per ray measured in the profile.
+        primary.resize(static_cast<std::size_t>(row1 - row0) * (col1 - col0) * spp);
+        Ray* ray = primary.data();
         for (int i = row0; i < row1; ++i)
             for (int j = col0; j < col1; ++j)
-                for (int s = 0; s < spp; ++s) primary.push_back(camera->primary_ray(i, j, s));
+                for (int s = 0; s < spp; ++s) *ray++ = camera->primary_ray(i, j, s);
         hits.resize(primary.size());
         backend->intersect(primary, hits);
 
         // Diffuse term of every sample; lit ones get a shadow ray.
+        const ShadowRule rule = backend->shadow_rule();
         shade.assign(primary.size(), 0.0);
         shadow.clear();
         shadow_sample.clear();
         for (std::size_t k = 0; k < primary.size(); ++k) {
             if (!hits[k].hit()) continue;
-            const double d = diffuse(hits[k]);
+            const double d = diffuse(hits[k], light);
             if (d <= 0.0) continue;
             shade[k] = d;
-            shadow.push_back(shadow_ray(primary[k], hits[k], backend->shadow_rule()));
+            shadow.push_back(shadow_ray(primary[k], hits[k], rule, light));
             shadow_sample.push_back(k);
         }
         blocked.resize(shadow.size());
@@ -79,8 +83,8 @@ RenderResult render(const Backend& backend, const View& view, const RenderProgre
 
     // One tracer per thread, its buffers reused from tile to tile: fresh ones for every tile
     // cost a page fault per buffer page, measurable next to the walk itself.
-    tbb::enumerable_thread_specific<TileTracer> tracers(
-        TileTracer{&backend, &camera, &view, &result.image, {}, {}, {}, {}, {}, {}});
+    tbb::enumerable_thread_specific<TileTracer> tracers(TileTracer{
+        &backend, &camera, light_direction(), &view, &result.image, {}, {}, {}, {}, {}, {}});
 
     const auto start = std::chrono::steady_clock::now();
     tbb::parallel_for(
