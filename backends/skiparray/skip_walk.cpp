@@ -18,9 +18,10 @@ namespace {
 
 using namespace ::sphereflake::SPHEREFLAKE_ISA_NS;
 
-// Eight lanes with AVX2 and AVX-512 (one AVX register), four with SSE2: eight lanes split
-// over SSE registers measured slower than one ray at a time.
-constexpr int W = kWidth > 8 ? 8 : kWidth;
+// One register of lanes: 4 with SSE2, 8 with AVX2, 16 with AVX-512 (16 measured 4-7% faster
+// than 8 at levels 6 and 8, docs/layouts.md). Eight lanes split over SSE registers measured
+// slower than one ray at a time.
+constexpr int W = kWidth;
 using F = Floats<W>;
 
 /// Walks the array once for up to W rays (coherent rays share most of their walk): a subtree
