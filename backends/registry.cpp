@@ -69,10 +69,16 @@ std::span<const BackendInfo> backend_registry() {
                 return std::make_unique<FlakeWide>(options);
             },
             "bruteforce"},
-        entry<SkipArray>("skiparray",
-                         "stackless skip-array walk in float: 16-byte nodes, tight per-depth "
-                         "bounds, robust sphere test",
-                         kMaxFlakeLevel, "bruteforce"),
+        BackendInfo{"skiparray",
+                    "stackless skip-array walk in float: 16-byte nodes, tight per-depth "
+                    "bounds, robust sphere test; isa=" +
+                        std::string(isa_name(best_isa())) +
+                        " (this CPU: " + supported_isa_names() + ")",
+                    kMaxFlakeLevel, &SkipArray::estimate_bytes,
+                    [](const std::string& options) -> std::unique_ptr<Backend> {
+                        return std::make_unique<SkipArray>(options);
+                    },
+                    "bruteforce"},
         // Differs from the default backend (bit-identical to skiparray) by design: double
         // arithmetic, the 2005 shadow rule. Pixels over 16/255 (the float budget of
         // reproducibility.md), measured with `compare --backends skiparray,skiparray-2005`

@@ -104,6 +104,9 @@ std::vector<ConformanceCase> conformance_cases() {
     // The bvh layouts' extremes of leaf size: one sphere a leaf, and sixteen.
     for (const char* spec : {"bvh2:leaf=1", "bvh4:leaf=16,cost=8", "bvh8:leaf=16,cost=4"})
         cases.push_back({spec, 5});
+    // skiparray's packet walk at every ISA this machine runs.
+    for (const std::string& spec : test::skiparray_specs())
+        for (int level = 1; level <= 5; ++level) cases.push_back({spec, level});
     return cases;
 }
 
