@@ -28,8 +28,11 @@ target_link_libraries(sphereflake_embree PUBLIC sphereflake::core PRIVATE embree
 target_link_libraries(sphereflake_backends PUBLIC sphereflake_embree)
 
 # The generic SAH BVH layouts (bvh2, bvh4, bvh8): Embree's builder makes the tree (in
-# backends/embree/embree_bvh_builder.cpp), these files hold the nodes and the walks.
+# backends/embree/embree_bvh_builder.cpp), these files hold the nodes and the build; the
+# walks are compiled once per ISA and picked at run time (bvh_dispatch.cpp).
 add_library(sphereflake_bvh STATIC bvh/bvh_build.cpp bvh/bvh_options.cpp bvh/bvh2.cpp
-    bvh/bvh_wide.cpp)
-target_link_libraries(sphereflake_bvh PUBLIC sphereflake::core sphereflake_embree)
+    bvh/bvh_wide.cpp bvh/bvh_dispatch.cpp)
+sphereflake_isa_variants(sphereflake_bvh bvh_kernels bvh/bvh2_walk.cpp bvh/bvh_wide_walk.cpp)
+target_link_libraries(sphereflake_bvh PUBLIC sphereflake::core sphereflake_embree
+    sphereflake_simd_common)
 target_link_libraries(sphereflake_backends PUBLIC sphereflake_bvh)

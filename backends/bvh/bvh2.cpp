@@ -55,33 +55,13 @@ BuildBox root_box(const BuildNode& root, const BuiltFlake& flake) {
     return box;
 }
 
-// Stack entries: the walk never goes deeper than the builder's depth limit.
-constexpr unsigned kMaxDepth = 64;
-
-/// Slab test of one box: true when the segment (tnear, tfar) meets it, with the entry
-/// distance in `entry`. NaN (0 * inf, a ray in a face's plane) leaves a bound as it was.
-inline bool meets_box(const Bvh2Node& n, const SlabRay& s, float tnear, float tfar,
-                      float& entry) {
-    const float* lower = &n.lower.x;
-    const float* upper = &n.upper.x;
-    float t0 = tnear, t1 = tfar;
-    for (int a = 0; a < 3; ++a) {
-        const float near = ((s.sign[a] ? upper : lower)[a] - s.origin[a]) * s.inv[a];
-        const float far = ((s.sign[a] ? lower : upper)[a] - s.origin[a]) * s.inv[a];
-        t0 = near > t0 ? near : t0;
-        t1 = far < t1 ? far : t1;
-    }
-    entry = t0;
-    return t0 <= t1;
-}
-
 }  // namespace
 
 // A box step costed at four sphere tests: at levels 6 and 8 as fast as 1 or 2 and half
 // the memory (docs/layouts.md).
 BvhBuildSettings Bvh2::settings() {
     return BvhBuildSettings{
-        .branching = 2, .max_leaf_size = 4, .max_depth = kMaxDepth, .traversal_cost = 4.0f};
+        .branching = 2, .max_leaf_size = 4, .max_depth = kMaxBvhDepth, .traversal_cost = 4.0f};
 }
 
 // The build's peak, not what stays: the id-order spheres (16 B), Embree's build primitives
@@ -97,7 +77,7 @@ BuildStats Bvh2::build_structure(int level) {
     const BuildNode& root = flake.tree->root();
     TreeShape shape;
     measure(root, 0, shape);
-    if (shape.depth >= kMaxDepth) throw std::logic_error("bvh2: tree deeper than its stack");
+    if (shape.depth >= kMaxBvhDepth) throw std::logic_error("bvh2: tree deeper than its stack");
     pairs_.assign(shape.pairs, Bvh2Pair{});
     spheres_.resize(flake.by_id.size());
     radius_ = flake.radius;
@@ -106,49 +86,5 @@ BuildStats Bvh2::build_structure(int level) {
     const std::uint64_t bytes = pairs_.size() * sizeof(Bvh2Pair) + sphere_bytes();
     return {0, bytes, 1 + 2 * pairs_.size(), spheres_.size()};
 }
-
-template <bool AnyHit, bool Count>
-void Bvh2::walk(const FloatRay& r, Closest& c, TraversalCounts* counts) const {
-    const SlabRay s = slab_ray(r);
-    float entry;
-    if (!meets_box(root_, s, r.tnear, c.t, entry)) return;
-    const Bvh2Node* stack[kMaxDepth];
-    float stack_entry[kMaxDepth];
-    int top = 0;
-    const Bvh2Node* node = &root_;
-    for (;;) {
-        if (node->count == 0) {
-            // Inner node: both children's boxes, the nearer visited first.
-            if constexpr (Count) ++counts->nodes;
-            const Bvh2Pair& pair = pairs_[node->first];
-            float e0, e1;
-            const bool h0 = meets_box(pair.child[0], s, r.tnear, c.t, e0);
-            const bool h1 = meets_box(pair.child[1], s, r.tnear, c.t, e1);
-            if (h0 && h1) {
-                const bool second_first = !AnyHit && e1 < e0;  // any hit: in order
-                stack[top] = &pair.child[second_first ? 0 : 1];
-                stack_entry[top++] = second_first ? e0 : e1;
-                node = &pair.child[second_first ? 1 : 0];
-                continue;
-            }
-            if (h0 || h1) {
-                node = &pair.child[h0 ? 0 : 1];
-                continue;
-            }
-        } else if (test_leaf<AnyHit, Count>(spheres_.data(), node->first, node->count, r,
-                                            radius_, c, counts)) {
-            return;
-        }
-        // Next: the nearest pushed box the closest hit has not passed (ties stay: a lower
-        // id may sit at the same distance).
-        do {
-            if (top == 0) return;
-            --top;
-        } while (stack_entry[top] > c.t);
-        node = stack[top];
-    }
-}
-
-template class BvhBackend<Bvh2>;
 
 }  // namespace sphereflake::bvh

@@ -1,7 +1,8 @@
 #pragma once
-// The node structs of the generic SAH BVH (bvh2, bvh8) and the sphere records of its
+// The node structs of the generic SAH BVH (bvh2, bvh4, bvh8) and the sphere records of its
 // leaves. Boxes are float, rounded outwards, so that a box holds its spheres after every
-// rounding of the float walk (see conservative_box in bvh_build.cpp).
+// rounding of the float walk (see conservative_box in bvh_build.cpp). Plain data: the host
+// code builds it, the walks compiled once per ISA (bvh_walk.h) only read it.
 
 #include <cmath>
 #include <cstdint>
@@ -26,6 +27,9 @@ static_assert(sizeof(LeafSphere) == 16);
 /// spheres; level 10 would need 29-bit ids).
 inline constexpr int kMaxBvhLevel = 9;
 
+/// The builder's depth limit, which sizes the walks' stacks.
+inline constexpr unsigned kMaxBvhDepth = 64;
+
 /// bvh2: one box per node, two children stored side by side (one 64-byte line), so a
 /// visit tests both children's boxes from one fetch. 32 bytes.
 struct alignas(32) Bvh2Node {
@@ -36,6 +40,12 @@ struct alignas(32) Bvh2Node {
     std::uint32_t count;  //  4: 0 for an inner node, else the leaf's spheres
 };
 static_assert(sizeof(Bvh2Node) == 32);
+
+/// The two children of an inner node, on one 64-byte line.
+struct alignas(64) Bvh2Pair {
+    Bvh2Node child[2];  // 64
+};
+static_assert(sizeof(Bvh2Pair) == 64);
 
 /// A child of a wide node: an inner node's index, or a leaf's first sphere and count.
 struct ChildRef {
@@ -63,5 +73,21 @@ struct alignas(N * sizeof(float)) WideNode {
 };
 static_assert(sizeof(WideNode<4>) == 112);
 static_assert(sizeof(WideNode<8>) == 224);
+
+/// What a walk reads of a built bvh2: views into the backend's arrays.
+struct Bvh2Tree {
+    const Bvh2Node* root;       ///< the whole tree's box
+    const Bvh2Pair* pairs;      ///< children pairs, depth first
+    const LeafSphere* spheres;  ///< in leaf order
+    const float* radius;        ///< sphere radius per flake depth
+};
+
+/// What a walk reads of a built bvh4/bvh8; the root is nodes[0].
+template <int N>
+struct WideTree {
+    const WideNode<N>* nodes;
+    const LeafSphere* spheres;
+    const float* radius;
+};
 
 }  // namespace sphereflake::bvh

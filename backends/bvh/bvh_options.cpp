@@ -6,7 +6,7 @@
 namespace sphereflake::bvh {
 namespace {
 
-constexpr const char* kAllowed = "allowed: leaf=1..16, cost=0.1..100";
+constexpr const char* kAllowed = "allowed: leaf=1..16, cost=0.1..100, isa=sse2|avx2|avx512";
 
 /// The number after "name=" in `part`, or nullopt when `part` is not about `name`.
 bool value_of(const std::string& part, const std::string& name, double& value) {
@@ -25,11 +25,15 @@ bool value_of(const std::string& part, const std::string& name, double& value) {
 
 }  // namespace
 
-BvhBuildSettings parse_bvh_options(const std::string& text, BvhBuildSettings settings) {
+BvhOptions parse_bvh_options(const std::string& text, BvhBuildSettings defaults) {
+    BvhOptions options{defaults};
+    BvhBuildSettings& settings = options.build;
     std::istringstream parts(text);
     for (std::string part; std::getline(parts, part, ',');) {
         double v = 0;
-        if (value_of(part, "leaf", v) && v >= 1 && v <= 16 && v == static_cast<int>(v)) {
+        if (part.rfind("isa=", 0) == 0) {
+            options.isa = parse_isa(part.substr(4));
+        } else if (value_of(part, "leaf", v) && v >= 1 && v <= 16 && v == static_cast<int>(v)) {
             settings.max_leaf_size = static_cast<unsigned>(v);
         } else if (value_of(part, "cost", v) && v >= 0.1 && v <= 100) {
             settings.traversal_cost = static_cast<float>(v);
@@ -38,7 +42,7 @@ BvhBuildSettings parse_bvh_options(const std::string& text, BvhBuildSettings set
                                         kAllowed);
         }
     }
-    return settings;
+    return options;
 }
 
 }  // namespace sphereflake::bvh

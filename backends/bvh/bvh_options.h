@@ -1,19 +1,28 @@
 #pragma once
-// The options of the bvh keys ("bvh8:leaf=4,cost=2"): Embree's SAH builder settings, for
-// the layout study's what-if runs. Defaults are the settings measured best (docs).
+// The options of the bvh keys ("bvh8:leaf=4,cost=2,isa=avx2"): Embree's SAH builder
+// settings, for the layout study's what-if runs, and the ISA of the walk. Defaults are the
+// settings measured best (docs) and the widest ISA the CPU runs.
 
 #include <memory>
 #include <string>
 
+#include "backends/common/isa.h"
 #include "backends/embree/embree_bvh_builder.h"
 #include "core/backend.h"
 
 namespace sphereflake::bvh {
 
-/// Parses "leaf=1..16" (largest leaf) and "cost=X" (a box step's cost against one sphere
-/// test, 0.1..100), comma-separated, over `defaults`; throws std::invalid_argument naming
-/// the bad part and what is allowed.
-BvhBuildSettings parse_bvh_options(const std::string& text, BvhBuildSettings defaults);
+/// What a bvh spec chose: the builder's settings and the walk's ISA.
+struct BvhOptions {
+    BvhBuildSettings build;
+    Isa isa = best_isa();
+};
+
+/// Parses "leaf=1..16" (largest leaf), "cost=X" (a box step's cost against one sphere test,
+/// 0.1..100) and "isa=sse2|avx2|avx512", comma-separated, over `defaults`; throws
+/// std::invalid_argument naming the bad part and what is allowed (an ISA this CPU lacks
+/// included).
+BvhOptions parse_bvh_options(const std::string& text, BvhBuildSettings defaults);
 
 /// A registry entry for a bvh layout `B` (constructed from its build settings).
 template <typename B>

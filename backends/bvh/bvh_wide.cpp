@@ -4,12 +4,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "backends/bvh/bvh_lanes.h"
-
 namespace sphereflake::bvh {
 namespace {
-
-constexpr unsigned kMaxDepth = 64;
 
 struct TreeShape {
     std::uint64_t inner = 0;
@@ -71,7 +67,7 @@ struct Flattener {
 template <int N>
 BvhBuildSettings WideBvh<N>::settings() {
     return BvhBuildSettings{
-        .branching = N, .max_leaf_size = 8, .max_depth = kMaxDepth, .traversal_cost = 4.0f};
+        .branching = N, .max_leaf_size = 8, .max_depth = kMaxBvhDepth, .traversal_cost = 4.0f};
 }
 
 // The build's peak (as for bvh2, with a smaller tree). Measured with /usr/bin/time -v at
@@ -88,7 +84,7 @@ BuildStats WideBvh<N>::build_structure(int level) {
     const BuildNode& root = flake.tree->root();
     TreeShape shape;
     measure(root, 0, shape);
-    if (shape.depth >= kMaxDepth)
+    if (shape.depth >= kMaxBvhDepth)
         throw std::logic_error("wide bvh: tree deeper than its stack");
     nodes_.assign(std::max<std::uint64_t>(shape.inner, 1), WideNode<N>{});
     this->spheres_.resize(flake.by_id.size());
@@ -105,76 +101,7 @@ BuildStats WideBvh<N>::build_structure(int level) {
     return {0, bytes, nodes_.size(), this->spheres_.size()};
 }
 
-template <int N>
-template <bool AnyHit, bool Count>
-void WideBvh<N>::walk(const FloatRay& r, Closest& c, TraversalCounts* counts) const {
-    using L = Lanes<N>;
-    using Floats = typename L::Floats;
-    const SlabRay s = slab_ray(r);
-    const Floats ox = L::splat(s.origin.x), oy = L::splat(s.origin.y),
-                 oz = L::splat(s.origin.z);
-    const Floats ix = L::splat(s.inv.x), iy = L::splat(s.inv.y), iz = L::splat(s.inv.z);
-    const Floats tnear = L::splat(r.tnear);
-    // Rows of the near and far planes per axis (bvh_nodes.h).
-    const int nx = s.sign[0], ny = 2 + s.sign[1], nz = 4 + s.sign[2];
-    const int fx = 1 - s.sign[0], fy = 3 - s.sign[1], fz = 5 - s.sign[2];
-
-    std::uint32_t stack[(N - 1) * kMaxDepth + 1];
-    float stack_entry[(N - 1) * kMaxDepth + 1];
-    int top = 0;
-    std::uint32_t ref = 0;  // the root node
-    for (;;) {
-        if (!ChildRef::is_leaf(ref)) {
-            // All N child boxes at once; NaN-dropping max/min keep a bound a 0 * inf slab
-            // would spoil.
-            if constexpr (Count) ++counts->nodes;
-            const WideNode<N>& node = nodes_[ref];
-            Floats entry = L::max((L::load(node.bounds[nx]) - ox) * ix, tnear);
-            entry = L::max((L::load(node.bounds[ny]) - oy) * iy, entry);
-            entry = L::max((L::load(node.bounds[nz]) - oz) * iz, entry);
-            Floats exit = L::min((L::load(node.bounds[fx]) - ox) * ix, L::splat(c.t));
-            exit = L::min((L::load(node.bounds[fy]) - oy) * iy, exit);
-            exit = L::min((L::load(node.bounds[fz]) - oz) * iz, exit);
-            unsigned hits = L::bits_le(entry, exit);
-            if (hits) {
-                // Push the hit children, keeping the pushed run sorted far to near so that
-                // the nearest ends on top; then take it. Any hit takes them in lane order:
-                // any sphere ends the walk, and skipping the sort measured 10-20% faster
-                // on shadow rays (docs/layouts.md).
-                float e[N];
-                L::store(e, entry);
-                const int base = top;
-                while (hits) {
-                    const int l = __builtin_ctz(hits);
-                    hits &= hits - 1;
-                    int k = top++;
-                    for (; !AnyHit && k > base && stack_entry[k - 1] < e[l]; --k) {
-                        stack[k] = stack[k - 1];
-                        stack_entry[k] = stack_entry[k - 1];
-                    }
-                    stack[k] = node.children[l];
-                    stack_entry[k] = e[l];
-                }
-                ref = stack[--top];
-                continue;
-            }
-        } else if (test_leaf<AnyHit, Count>(this->spheres_.data(), ChildRef::first(ref),
-                                            ChildRef::count(ref), r, this->radius_, c,
-                                            counts)) {
-            return;
-        }
-        // Next: the nearest pushed box the closest hit has not passed (ties stay).
-        do {
-            if (top == 0) return;
-            --top;
-        } while (stack_entry[top] > c.t);
-        ref = stack[top];
-    }
-}
-
 template class WideBvh<4>;
 template class WideBvh<8>;
-template class BvhBackend<WideBvh<4>>;
-template class BvhBackend<WideBvh<8>>;
 
 }  // namespace sphereflake::bvh

@@ -1,7 +1,7 @@
 #pragma once
 // bvh4 / bvh8: the same Embree-built SAH BVH with up to N children a node, their boxes as
 // SoA floats tested against one ray in N lanes; hit children are visited nearest first
-// from a stack pruned by the closest hit.
+// from a stack pruned by the closest hit (bvh_wide_walk.cpp, one copy per ISA).
 
 #include <cstdint>
 #include <vector>
@@ -11,15 +11,18 @@
 namespace sphereflake::bvh {
 
 template <int N>
-class WideBvh final : public BvhBackend<WideBvh<N>> {
+class WideBvh final : public BvhBackend<WideBvh<N>, WideTree<N>> {
   public:
-    explicit WideBvh(const BvhBuildSettings& settings) : BvhBackend<WideBvh<N>>(settings) {}
+    explicit WideBvh(const BvhOptions& options)
+        : BvhBackend<WideBvh<N>, WideTree<N>>(options) {}
     /// Embree's builder settings for this layout, unless options say otherwise.
     static BvhBuildSettings settings();
     static std::uint64_t estimate_bytes(int level);
 
-    template <bool AnyHit, bool Count>
-    void walk(const FloatRay& r, Closest& c, TraversalCounts* counts = nullptr) const;
+    /// What the walks read.
+    WideTree<N> tree() const {
+        return {nodes_.data(), this->spheres_.data(), this->radius_.data()};
+    }
 
   private:
     BuildStats build_structure(int level) override;
@@ -29,8 +32,6 @@ class WideBvh final : public BvhBackend<WideBvh<N>> {
 
 extern template class WideBvh<4>;
 extern template class WideBvh<8>;
-extern template class BvhBackend<WideBvh<4>>;
-extern template class BvhBackend<WideBvh<8>>;
 using Bvh4 = WideBvh<4>;
 using Bvh8 = WideBvh<8>;
 

@@ -66,6 +66,25 @@ inline Floats<W> load_first(const float* p, int count) {
     return v;
 }
 
+/// W floats to `p`, unaligned.
+template <int W>
+inline void store(float* p, Floats<W> v) {
+    std::memcpy(p, &v, sizeof v);
+}
+
+/// a > b ? a : b lane by lane (maxps): where `a` is NaN the lane keeps `b`, so a slab that
+/// gives 0 * inf leaves an interval as it was.
+template <int W>
+inline Floats<W> max_lanes(Floats<W> a, Floats<W> b) {
+    return a > b ? a : b;
+}
+
+/// a < b ? a : b lane by lane (minps): where `a` is NaN the lane keeps `b`.
+template <int W>
+inline Floats<W> min_lanes(Floats<W> a, Floats<W> b) {
+    return a < b ? a : b;
+}
+
 template <int W>
 inline Floats<W> sqrt_lanes(Floats<W> v) {
 #if defined(__AVX512F__)

@@ -1,0 +1,152 @@
+#pragma once
+// What the bvh walks share, compiled with each of them once per ISA (include only from
+// bvh2_walk.cpp and bvh_wide_walk.cpp): the ray set-up for slab tests, the leaf test with the
+// lowest-id tie rule, and the batch entry points around a layout's one-ray walk.
+
+#include <array>
+#include <bit>
+#include <cstdint>
+#include <limits>
+#include <span>
+
+#include <glm/vec3.hpp>
+
+#include "backends/bvh/bvh_kernels.h"
+#include "backends/common/simd_lanes.h"
+#include "core/flake_bounds.h"
+#include "core/float_ray.h"
+#include "core/sphere_test.h"
+
+// Per-ISA entry point names: SPHEREFLAKE_KERNELS (bvh_kernels_<isa>) and the layout.
+#define SPHEREFLAKE_BVH_CAT2(a, b) a##b
+#define SPHEREFLAKE_BVH_CAT(a, b) SPHEREFLAKE_BVH_CAT2(a, b)
+#define SPHEREFLAKE_BVH_ENTRY(layout) SPHEREFLAKE_BVH_CAT(SPHEREFLAKE_KERNELS, _##layout)
+
+namespace sphereflake::bvh::SPHEREFLAKE_ISA_NS {
+
+// The shared lanes of this variant (simd_lanes.h), by their plain names.
+using namespace ::sphereflake::SPHEREFLAKE_ISA_NS;
+
+/// The closest hit so far: distance, sphere id (for the tie rule) and leaf slot.
+struct Closest {
+    float t;
+    std::uint32_t sphere = kNoSphere;
+    std::uint32_t slot = 0;
+};
+
+/// A float ray made ready for slab tests: reciprocal direction and, per axis, 1 where the
+/// ray runs towards lower coordinates (its near plane is the box's upper one). The sign is
+/// taken from the reciprocal so that a direction of -0 (reciprocal -inf) picks correctly.
+struct SlabRay {
+    glm::vec3 origin;
+    glm::vec3 inv;
+    std::array<int, 3> sign;
+};
+
+inline SlabRay slab_ray(const FloatRay& r) {
+    const glm::vec3 inv(1.0f / r.direction.x, 1.0f / r.direction.y, 1.0f / r.direction.z);
+    return {r.origin, inv, {inv.x < 0, inv.y < 0, inv.z < 0}};
+}
+
+/// std::nextafter(x, +inf) without the library call (x is never NaN here; +inf stays).
+inline float next_up(float x) {
+    if (!(x < INFINITY)) return x;
+    if (x == 0.0f) return std::numeric_limits<float>::denorm_min();
+    const auto bits = std::bit_cast<std::uint32_t>(x);
+    return std::bit_cast<float>(x > 0.0f ? bits + 1 : bits - 1);
+}
+
+/// Tests the spheres of one leaf. Closest hit: keeps the nearest, and among equally near
+/// the lowest id, as a walk in id order would; sphere_hit's t does not depend on its tfar,
+/// so passing one ulp past the closest t finds the ties. Any hit: true at the first sphere
+/// on the segment.
+template <bool AnyHit, bool Count>
+inline bool test_leaf(const LeafSphere* spheres, std::uint32_t first, std::uint32_t count,
+                      const FloatRay& r, const float* radius, Closest& c,
+                      TraversalCounts* counts) {
+    for (std::uint32_t s = first; s < first + count; ++s) {
+        const LeafSphere& sphere = spheres[s];
+        const std::uint32_t id = sphere.id();
+        if (id == r.ignore_sphere) continue;
+        if constexpr (Count) ++counts->sphere_tests;
+        const SphereProjection p = project_center(r.origin, r.direction, sphere.center);
+        if constexpr (AnyHit) {
+            if (sphere_hit(p, radius[sphere.depth()], r.tnear, r.tfar) < r.tfar) {
+                c = Closest{0.0f, id, s};
+                return true;
+            }
+        } else {
+            const float t = sphere_hit(p, radius[sphere.depth()], r.tnear, next_up(c.t));
+            if (t < c.t || (t == c.t && c.sphere != kNoSphere && id < c.sphere))
+                c = Closest{t, id, s};
+        }
+    }
+    return false;
+}
+
+/// Converts each ray, walks it with `walk(fray, closest)` and hands the answer to
+/// `result(k, fray, closest)`. Untraceable rays are misses.
+template <typename Walk, typename Result>
+void trace_each(std::span<const Ray> rays, Walk&& walk, Result&& result) {
+    for (std::size_t k = 0; k < rays.size(); ++k) {
+        const FloatRay fray = to_float_ray(rays[k], kFlakeSceneBall);
+        Closest c{fray.tfar};
+        if (fray.traceable) walk(fray, c);
+        result(k, fray, c);
+    }
+}
+
+/// The closest-hit, any-hit and counting batch entry points of a layout, given its
+/// `Walker::walk<AnyHit, Count>(tree, fray, closest, counts)`.
+template <typename Tree, typename Walker>
+struct Entries {
+    static void intersect(const Tree& tree, std::span<const Ray> rays, std::span<Hit> hits) {
+        trace_each(
+            rays,
+            [&](const FloatRay& r, Closest& c) {
+                Walker::template walk<false, false>(tree, r, c, nullptr);
+            },
+            [&](std::size_t k, const FloatRay& r, const Closest& c) {
+                if (c.sphere == kNoSphere) {
+                    hits[k] = Hit{};
+                    return;
+                }
+                const LeafSphere& s = tree.spheres[c.slot];
+                hits[k] =
+                    to_double_hit(rays[k], r, c.t, s.center, tree.radius[s.depth()], c.sphere);
+            });
+    }
+    static void occluded(const Tree& tree, std::span<const Ray> rays,
+                         std::span<std::uint8_t> blocked) {
+        trace_each(
+            rays,
+            [&](const FloatRay& r, Closest& c) {
+                Walker::template walk<true, false>(tree, r, c, nullptr);
+            },
+            [&](std::size_t k, const FloatRay&, const Closest& c) {
+                blocked[k] = c.sphere != kNoSphere;
+            });
+    }
+    static void count(const Tree& tree, std::span<const Ray> rays, bool any_hit,
+                      TraversalCounts& counts) {
+        counts.rays += rays.size();
+        const auto ignore = [](std::size_t, const FloatRay&, const Closest&) {};
+        if (any_hit)
+            trace_each(
+                rays,
+                [&](const FloatRay& r, Closest& c) {
+                    Walker::template walk<true, true>(tree, r, c, &counts);
+                },
+                ignore);
+        else
+            trace_each(
+                rays,
+                [&](const FloatRay& r, Closest& c) {
+                    Walker::template walk<false, true>(tree, r, c, &counts);
+                },
+                ignore);
+    }
+    static BvhKernels<Tree> kernels() { return {&intersect, &occluded, &count}; }
+};
+
+}  // namespace sphereflake::bvh::SPHEREFLAKE_ISA_NS
