@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "backends/registry.h"
+#include "tests/bvh_specs.h"
 #include "tests/flake_wide_specs.h"
 #include "tests/random_rays.h"
 #include "tests/test_support.h"
@@ -104,6 +105,10 @@ std::vector<ConformanceCase> conformance_cases() {
     // The bvh layouts' extremes of leaf size: one sphere a leaf, and sixteen.
     for (const char* spec : {"bvh2:leaf=1", "bvh4:leaf=16,cost=8", "bvh8:leaf=16,cost=4"})
         cases.push_back({spec, 5});
+    // The bvh walks at every ISA this machine runs; level 5 for the lane-wise box tests.
+    for (const std::string& spec : test::bvh_isa_specs())
+        for (int level = 1; level <= (spec.rfind("bvh2", 0) == 0 ? 4 : 5); ++level)
+            cases.push_back({spec, level});
     return cases;
 }
 
