@@ -24,9 +24,12 @@ struct BvhOptions {
 /// included).
 BvhOptions parse_bvh_options(const std::string& text, BvhBuildSettings defaults);
 
-/// A registry entry for a bvh layout `B` (constructed from its build settings).
+/// A registry entry for a bvh layout `B` (constructed from its options); the description
+/// gains the ISA in use and those this CPU runs, as `sphereflake backends` lists them.
 template <typename B>
 BackendInfo registry_entry(std::string key, std::string description) {
+    description += "; isa=" + std::string(isa_name(best_isa())) +
+                   " (this CPU: " + supported_isa_names() + ")";
     auto create = [](const std::string& options) -> std::unique_ptr<Backend> {
         return std::make_unique<B>(parse_bvh_options(options, B::settings()));
     };
