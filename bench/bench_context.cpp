@@ -25,9 +25,11 @@ std::optional<int> parse_image_side(std::string_view value) {
 
 namespace {
 
-std::string isa_or_own(const Backend& backend) {
+std::string isa_or_own(const std::string& spec, const Backend& backend) {
     const std::string isa = backend.isa();
-    return isa.empty() ? "its own (Embree picks its kernels at run time)" : isa;
+    if (!isa.empty()) return isa;
+    return spec.rfind("embree", 0) == 0 ? "its own (Embree picks its kernels at run time)"
+                                        : "no run-time choice (compiled for the build's flags)";
 }
 
 }  // namespace
@@ -49,7 +51,7 @@ void add_run_context(int image_side, const std::vector<std::string>& specs) {
     benchmark::AddCustomContext("isa", std::string(isa_name(best_isa())));  // dispatch picks
     for (const std::string& spec : specs)
         if (spec.rfind("bruteforce", 0) != 0)
-            benchmark::AddCustomContext("isa:" + spec, isa_or_own(*create_backend(spec)));
+            benchmark::AddCustomContext("isa:" + spec, isa_or_own(spec, *create_backend(spec)));
 }
 
 void warm_up() {

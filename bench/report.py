@@ -129,8 +129,8 @@ def ratio_text(mine, theirs, higher_is_better=True):
     if not mine or not theirs:
         return ""
     r = mine.median / theirs.median if higher_is_better else theirs.median / mine.median
-    noise = " (within noise)" if mine.reps > 1 and theirs.reps > 1 and mine.overlaps(
-        theirs) else ""
+    noise = " (within noise)" if mine is not theirs and mine.reps > 1 and theirs.reps > 1 and \
+        mine.overlaps(theirs) else ""
     return f"{r:.2f}{noise}"
 
 
