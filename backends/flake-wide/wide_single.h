@@ -190,38 +190,29 @@ void walk_interleaved(const WideScene& s, const FloatRay* rays, int n, Traversal
     SingleWalker<AnyHit, Count> w[kInFlight];
     int ray_of[kInFlight];
     int next = 0, running = 0;
-    for (int i = 0; i < kInFlight; ++i) {
+    // Gives walker i the next ray that touches a family; rays that touch none finish at once.
+    const auto refill = [&](int i) {
         ray_of[i] = -1;
-        // Rays that touch no family finish at once.
         while (next < n) {
             w[i].start(s, rays[next]);
             if (!w[i].done()) {
                 ray_of[i] = next++;
                 ++running;
-                break;
+                return;
             }
             done(next, w[i].found);
             ++next;
         }
-    }
+    };
+    for (int i = 0; i < kInFlight; ++i) refill(i);
     while (running > 0) {
         for (int i = 0; i < kInFlight; ++i) {
             if (ray_of[i] < 0) continue;
             w[i].step(s, counts);
             if (!w[i].done()) continue;
             done(ray_of[i], w[i].found);
-            ray_of[i] = -1;
             --running;
-            while (next < n) {
-                w[i].start(s, rays[next]);
-                if (!w[i].done()) {
-                    ray_of[i] = next++;
-                    ++running;
-                    break;
-                }
-                done(next, w[i].found);
-                ++next;
-            }
+            refill(i);
         }
     }
 }
