@@ -9,7 +9,9 @@ function(sphereflake_isa_variants target prefix)
     set(flags_avx512 -mavx512f -mavx512bw -mavx512dq -mavx512vl)
     foreach(isa sse2 avx2 avx512)
         add_library(${target}_${isa} OBJECT ${ARGN})
-        target_compile_options(${target}_${isa} PRIVATE ${flags_${isa}})
+        # -Wno-psabi: double lanes twice the register width (ray_lanes.h) are passed between
+        # inline functions of one translation unit, never across an ABI boundary.
+        target_compile_options(${target}_${isa} PRIVATE ${flags_${isa}} -Wno-psabi)
         target_compile_definitions(${target}_${isa} PRIVATE
             SPHEREFLAKE_ISA_NS=isa_${isa} SPHEREFLAKE_KERNELS=${prefix}_${isa})
         target_link_libraries(${target}_${isa} PRIVATE sphereflake::core)

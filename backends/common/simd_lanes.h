@@ -32,11 +32,14 @@ template <int W>
 struct LaneTypes {
     typedef float Floats __attribute__((vector_size(W * sizeof(float))));
     typedef std::int32_t Ints __attribute__((vector_size(W * sizeof(std::int32_t))));
+    typedef std::uint32_t UInts __attribute__((vector_size(W * sizeof(std::uint32_t))));
 };
 template <int W>
 using Floats = typename LaneTypes<W>::Floats;
 template <int W>
 using Ints = typename LaneTypes<W>::Ints;
+template <int W>
+using UInts = typename LaneTypes<W>::UInts;
 
 template <int W>
 inline Floats<W> splat(float v) {

@@ -6,10 +6,11 @@
 // An origin limit of 0.5 sent some shadow groups to the single walk, for nothing. Per-ISA
 // code.
 
-#include "core/float_ray.h"
-#include "core/sphere_test.h"
+#include "backends/common/ray_lanes.h"
 
 namespace sphereflake::wide::SPHEREFLAKE_ISA_NS {
+
+using namespace sphereflake::SPHEREFLAKE_ISA_NS;
 
 /// cos of the widest angle between a group's directions that still walks as a packet.
 inline constexpr float kPacketMinCos = 0.99f;
@@ -17,18 +18,21 @@ inline constexpr float kPacketMinCos = 0.99f;
 /// radius is 1): far-apart origins with one direction still share the top families.
 inline constexpr float kPacketMaxOriginDistance = 4.0f;
 
-inline bool coherent(const FloatRay* rays, int n) {
-    const FloatRay& first = rays[0];
-    if (!first.traceable) return false;
-    for (int l = 1; l < n; ++l) {
-        const FloatRay& r = rays[l];
-        if (!r.traceable) continue;
-        const glm::vec3 apart = r.origin - first.origin;
-        if (dot3(r.direction, first.direction) < kPacketMinCos ||
-            dot3(apart, apart) > kPacketMaxOriginDistance * kPacketMaxOriginDistance)
-            return false;
-    }
-    return true;
+/// True when every traceable ray of the group lies within both limits of the first one's;
+/// the same float operations as a scalar dot3() per ray, W rays at a time.
+template <int W>
+inline bool coherent(const FloatRayLanes<W>& r) {
+    if (!(r.traceable & 1u)) return false;
+    const Floats<W> cos = r.dx * splat<W>(r.dx[0]) + r.dy * splat<W>(r.dy[0]) +
+                          r.dz * splat<W>(r.dz[0]);
+    const Floats<W> ax = r.ox - splat<W>(r.ox[0]), ay = r.oy - splat<W>(r.oy[0]),
+                    az = r.oz - splat<W>(r.oz[0]);
+    const Floats<W> apart_sq = ax * ax + ay * ay + az * az;
+    const unsigned apart =
+        cmp_bits<Cmp::kLt, W>(cos, splat<W>(kPacketMinCos)) |
+        cmp_bits<Cmp::kGt, W>(apart_sq,
+                              splat<W>(kPacketMaxOriginDistance * kPacketMaxOriginDistance));
+    return (apart & r.traceable) == 0;
 }
 
 }  // namespace sphereflake::wide::SPHEREFLAKE_ISA_NS

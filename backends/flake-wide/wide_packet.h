@@ -7,16 +7,10 @@
 
 #include <cstdint>
 
+#include "backends/common/ray_lanes.h"
 #include "backends/flake-wide/wide_single.h"
 
 namespace sphereflake::wide::SPHEREFLAKE_ISA_NS {
-
-template <int W>
-struct UIntTypes {
-    typedef std::uint32_t UInts __attribute__((vector_size(W * sizeof(std::uint32_t))));
-};
-template <int W>
-using UInts = typename UIntTypes<W>::UInts;
 
 /// A subtree still to visit by some rays of the packet.
 template <int W>
@@ -47,25 +41,21 @@ inline glm::vec3 packet_center(const WideScene& s, const PacketFound<W>& f, int 
 }
 
 template <bool AnyHit, bool Count, int W = kWidth>
-PacketFound<W> walk_packet(const WideScene& s, const FloatRay* rays, int n,
+PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
                            TraversalCounts* counts) {
     PacketFound<W> found{splat<W>(0.0f), UInts<W>{} + kNoSphere, UInts<W>{} + kNoSphere,
                          UInts<W>{}};
     if constexpr (Count) ++counts->packets;
-    // Lanes without a ray get an empty segment, so they meet nothing.
-    Floats<W> ox{}, oy{}, oz{}, dx{}, dy{}, dz{}, tnear = splat<W>(INFINITY),
-                                                  closest = splat<W>(-INFINITY);
-    UInts<W> ignore = UInts<W>{} + kNoSphere;
-    for (int l = 0; l < n; ++l) {
-        const FloatRay& r = rays[l];
-        if (!r.traceable) continue;
-        ox[l] = r.origin.x, oy[l] = r.origin.y, oz[l] = r.origin.z;
-        dx[l] = r.direction.x, dy[l] = r.direction.y, dz[l] = r.direction.z;
-        tnear[l] = r.tnear, closest[l] = r.tfar, ignore[l] = r.ignore_sphere;
-    }
     UInts<W> lane_bit;
     for (int l = 0; l < W; ++l) lane_bit[l] = 1u << l;
     const UInts<W> zero_u{};
+    // Lanes without a ray to trace get an empty segment, so they meet nothing (their
+    // coordinates are zeros: to_float_rays() leaves them so).
+    const Ints<W> traced = (lane_bit & r.traceable) != zero_u;
+    const Floats<W> ox = r.ox, oy = r.oy, oz = r.oz, dx = r.dx, dy = r.dy, dz = r.dz;
+    const Floats<W> tnear = traced ? r.tnear : splat<W>(INFINITY);
+    Floats<W> closest = traced ? r.tfar : splat<W>(-INFINITY);
+    const UInts<W> ignore = traced ? r.ignore : UInts<W>{} + kNoSphere;
     // test_root() for every lane: the root sphere (id 0), then the root's bound.
     const LaneProjection<W> root =
         project_lanes<W>(ox, oy, oz, dx, dy, dz, splat<W>(s.root_center.x),
@@ -73,7 +63,7 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRay* rays, int n,
     const Floats<W> root_r_sq = splat<W>(s.depths[0].radius_sq);
     const Ints<W> root_within =
         (root_r_sq - root.miss_sq >= splat<W>(0.0f)) & (ignore != zero_u);
-    unsigned live = (1u << n) - 1;  // untraceable lanes fail the bound test below
+    unsigned live = (r.n >= 32 ? 0u : 1u << r.n) - 1;  // untraceable ones fail the bound test
     if (mask_bits<W>(root_within)) {
         const Floats<W> t = sphere_t_lanes<W>(root, root_r_sq, tnear);
         const Ints<W> accept = root_within & (t > tnear) & (t < closest);
