@@ -102,6 +102,22 @@ struct SingleWalker {
 
     bool done() const { return top == 0; }
 
+    /// Carries on from where a group's shared start left ray `l` (wide_group_start.h):
+    /// its closest hit so far and the root's children whose bounds it meets, pushed as
+    /// step() pushes them.
+    template <typename Start>
+    void resume(const WideScene& s, const FloatRay& ray, const Start& g, int l) {
+        r = ray;
+        found = g.found[l];
+        closest = g.closest[l];
+        top = 0;
+        const std::uint32_t id_step = s.depths[1].id_step;
+        for (std::uint32_t j = 0; j < 9; ++j)
+            if (g.meets[j] >> l & 1u)
+                push_sorted(stack, 0, top,
+                            StackEntry{g.along[j][l], g.disc[j][l], 1 + j, 1 + j * id_step, 1});
+    }
+
     /// Pops one pending family and visits it.
     [[gnu::always_inline]] inline void step(const WideScene& s, TraversalCounts* counts) {
         const StackEntry e = stack[--top];
@@ -182,26 +198,26 @@ Found walk_single(const WideScene& s, const FloatRay& r, TraversalCounts* counts
     return w.found;
 }
 
-/// Rays first to first + n, kInFlight at a time stepped in turn; calls done(k, found) as each
-/// one finishes.
-template <bool AnyHit, bool Count, int kInFlight, typename Done>
-void walk_interleaved(const WideScene& s, const FloatRay* rays, int n, TraversalCounts* counts,
-                      Done&& done) {
+/// The rays of a group, kInFlight at a time stepped in turn, each carrying on from the
+/// group's shared start `g`; calls done(l, found) as each one finishes.
+template <bool AnyHit, bool Count, int kInFlight, typename Start, typename Done>
+void walk_interleaved(const WideScene& s, const FloatRay* rays, int n, const Start& g,
+                      TraversalCounts* counts, Done&& done) {
     SingleWalker<AnyHit, Count> w[kInFlight];
     int ray_of[kInFlight];
     int next = 0, running = 0;
-    // Gives walker i the next ray that touches a family; rays that touch none finish at once.
+    // Gives walker i the next ray with families left; rays without finish at once.
     const auto refill = [&](int i) {
         ray_of[i] = -1;
-        while (next < n) {
-            w[i].start(s, rays[next]);
-            if (!w[i].done()) {
-                ray_of[i] = next++;
-                ++running;
-                return;
+        for (; next < n; ++next) {
+            if (g.finished >> next & 1u) {
+                done(next, g.found[next]);
+                continue;
             }
-            done(next, w[i].found);
-            ++next;
+            w[i].resume(s, rays[next], g, next);
+            ray_of[i] = next++;
+            ++running;
+            return;
         }
     };
     for (int i = 0; i < kInFlight; ++i) refill(i);

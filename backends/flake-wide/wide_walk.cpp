@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "backends/flake-wide/wide_coherence.h"
+#include "backends/flake-wide/wide_group_start.h"
 #include "backends/flake-wide/wide_packet.h"
 #include "core/flake_bounds.h"
 
@@ -40,6 +41,7 @@ void trace_groups(const WideScene& s, std::span<const Ray> rays, Result&& result
                     found.radius[l] = s.depths[f.depth[l]].radius;
                 }
         } else {
+            const GroupStart<W> start = start_group<AnyHit, Count>(s, frays, counts);
             FloatRay single[W];
             for (int l = 0; l < n; ++l) single[l] = frays.ray(l);
             const auto done = [&](int l, const Found& f) {
@@ -54,16 +56,16 @@ void trace_groups(const WideScene& s, std::span<const Ray> rays, Result&& result
             };
             switch (s.in_flight) {
                 case 1:
-                    walk_interleaved<AnyHit, Count, 1>(s, single, n, counts, done);
+                    walk_interleaved<AnyHit, Count, 1>(s, single, n, start, counts, done);
                     break;
                 case 2:
-                    walk_interleaved<AnyHit, Count, 2>(s, single, n, counts, done);
+                    walk_interleaved<AnyHit, Count, 2>(s, single, n, start, counts, done);
                     break;
                 case 8:
-                    walk_interleaved<AnyHit, Count, 8>(s, single, n, counts, done);
+                    walk_interleaved<AnyHit, Count, 8>(s, single, n, start, counts, done);
                     break;
                 default:
-                    walk_interleaved<AnyHit, Count, 4>(s, single, n, counts, done);
+                    walk_interleaved<AnyHit, Count, 4>(s, single, n, start, counts, done);
                     break;
             }
         }
