@@ -38,7 +38,7 @@ GroupStart<W> start_group(const WideScene& s, const FloatRayLanes<W>& r,
     Floats<W> closest = traced ? r.tfar : splat<W>(-INFINITY);
     const UInts<W> ignore = r.ignore;
 
-    // test_root(): the root sphere (unless ignored), then the root's bound.
+    // The root sphere (id 0, unless ignored), then the root's bound.
     const LaneProjection<W> root =
         project_lanes<W>(r.ox, r.oy, r.oz, r.dx, r.dy, r.dz, splat<W>(s.root_center.x),
                          splat<W>(s.root_center.y), splat<W>(s.root_center.z));

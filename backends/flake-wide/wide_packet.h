@@ -56,7 +56,7 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
     const Floats<W> tnear = traced ? r.tnear : splat<W>(INFINITY);
     Floats<W> closest = traced ? r.tfar : splat<W>(-INFINITY);
     const UInts<W> ignore = traced ? r.ignore : UInts<W>{} + kNoSphere;
-    // test_root() for every lane: the root sphere (id 0), then the root's bound.
+    // The root sphere (id 0, unless ignored), then the root's bound, for every lane.
     const LaneProjection<W> root =
         project_lanes<W>(ox, oy, oz, dx, dy, dz, splat<W>(s.root_center.x),
                          splat<W>(s.root_center.y), splat<W>(s.root_center.z));

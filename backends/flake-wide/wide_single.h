@@ -59,22 +59,6 @@ inline bool better(float t, std::uint32_t id, float closest, const Found& found)
     return t < closest || (t == closest && found.id != kNoSphere && id < found.id);
 }
 
-/// The root sphere and bound, scalar; false when the ray misses the whole flake (or an
-/// any-hit query is already answered).
-template <bool AnyHit>
-inline bool test_root(const WideScene& s, const FloatRay& r, float& closest, Found& found) {
-    const SphereProjection p = project_center(r.origin, r.direction, s.root_center);
-    if (r.ignore_sphere != 0) {
-        const float t = sphere_hit(p, s.depths[0].radius, r.tnear, closest);
-        if (t < closest) {
-            closest = t;
-            found = Found{t, 0, 0, -1, 0};
-            if constexpr (AnyHit) return false;
-        }
-    }
-    return s.level > 1 && segment_meets_ball(p, s.depths[0].bound_sq, r.tnear, closest);
-}
-
 /// One ray's walk, a family at a time, so that several rays can be kept in flight: a lone
 /// ray's walk is one chain of dependent loads and tests, and the core overlaps the chains of
 /// rays stepped in turn.
@@ -89,17 +73,6 @@ struct SingleWalker {
     int top = 0;
     StackEntry stack[kStackSize];
 
-    /// Tests the root; afterwards done() tells whether any family is left to visit.
-    void start(const WideScene& s, const FloatRay& ray) {
-        r = ray;
-        found = Found{};
-        top = 0;
-        if (!r.traceable) return;
-        closest = r.tfar;
-        if (test_root<AnyHit>(s, r, closest, found))
-            stack[top++] = StackEntry{r.tnear, INFINITY, 0, 0, 0};
-    }
-
     bool done() const { return top == 0; }
 
     /// Carries on from where a group's shared start left ray `l` (wide_group_start.h):
@@ -112,10 +85,14 @@ struct SingleWalker {
         closest = g.closest[l];
         top = 0;
         const std::uint32_t id_step = s.depths[1].id_step;
-        for (std::uint32_t j = 0; j < 9; ++j)
-            if (g.meets[j] >> l & 1u)
-                push_sorted(stack, 0, top,
-                            StackEntry{g.along[j][l], g.disc[j][l], 1 + j, 1 + j * id_step, 1});
+        // The children ray l meets as bits, gathered without a branch per child.
+        unsigned children = 0;
+        for (int j = 0; j < 9; ++j) children |= (g.meets[j] >> l & 1u) << j;
+        for (; children; children &= children - 1) {
+            const auto j = static_cast<std::uint32_t>(__builtin_ctz(children));
+            push_sorted(stack, 0, top,
+                        StackEntry{g.along[j][l], g.disc[j][l], 1 + j, 1 + j * id_step, 1});
+        }
     }
 
     /// Pops one pending family and visits it.
@@ -188,15 +165,6 @@ struct SingleWalker {
         }
     }
 };
-
-/// One ray, start to end.
-template <bool AnyHit, bool Count>
-Found walk_single(const WideScene& s, const FloatRay& r, TraversalCounts* counts) {
-    SingleWalker<AnyHit, Count> w;
-    w.start(s, r);
-    while (!w.done()) w.step(s, counts);
-    return w.found;
-}
 
 /// The rays of a group, kInFlight at a time stepped in turn, each carrying on from the
 /// group's shared start `g`; calls done(l, found) as each one finishes.
