@@ -15,9 +15,11 @@ namespace sphereflake::wide::SPHEREFLAKE_ISA_NS {
 /// A subtree still to visit by some rays of the packet.
 template <int W>
 struct PacketEntry {
-    Floats<W> entry;  ///< each ray's entry into the node's bound (meaningful where in `rays`)
-    unsigned rays;    ///< the rays that met the bound
-    float key;        ///< the first such ray's entry: the packet's visiting order
+    // Each ray's b and bound_sq - miss_sq for the node's bound (meaningful where in `rays`):
+    // the single walk's entry test, squared, so that no lane takes a square root for it.
+    Floats<W> along, disc;
+    unsigned rays;  ///< the rays that met the bound
+    float key;      ///< the first such ray's b: the packet's visiting order
     std::uint32_t family, id;
     std::int32_t depth;
 };
@@ -85,10 +87,15 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
 
     PacketEntry<W> stack[kStackSize];
     int top = 0;
-    stack[top++] = PacketEntry<W>{tnear, live, 0.0f, 0, 0, 0};
+    stack[top++] = PacketEntry<W>{tnear, splat<W>(INFINITY), live, 0.0f, 0, 0, 0};
     while (top > 0) {
         const PacketEntry<W>& e = stack[--top];
-        const unsigned active = e.rays & live & cmp_bits<Cmp::kLe, W>(e.entry, closest);
+        // Rays whose closest hit lies before the bound's entry drop out: b - sqrt(disc) >
+        // closest, squared as in the single walk (a tie is kept: a lower id may lie there).
+        const Floats<W> to_far = e.along - closest;
+        const unsigned beyond = cmp_bits<Cmp::kGt, W>(to_far, splat<W>(0.0f)) &
+                                cmp_bits<Cmp::kGt, W>(to_far * to_far, e.disc);
+        const unsigned active = e.rays & live & ~beyond;
         if (!active) continue;
         const std::uint32_t family = e.family, owner = e.id;
         const int depth = e.depth + 1;  // the children's depth
@@ -135,13 +142,17 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
                 }
             }
             if (!inner) continue;
-            const LaneSpan<W> span = ball_span_lanes<W>(p, bound_sq);
-            const unsigned meets = cmp_bits<Cmp::kLe, W>(span.entry, closest) &
-                                   cmp_bits<Cmp::kGt, W>(span.exit, tnear) & active & live;
+            const Floats<W> disc = bound_sq - p.miss_sq;
+            const unsigned meets =
+                segment_meets_ball_bits<W>(p, disc, tnear, closest) & active & live;
             if (!meets) continue;
-            PacketEntry<W> child_entry{
-                span.entry,         meets, span.entry[__builtin_ctz(meets)],
-                9 * family + 1 + j, id,    depth};
+            PacketEntry<W> child_entry{p.along,
+                                       disc,
+                                       meets,
+                                       p.along[__builtin_ctz(meets)],
+                                       9 * family + 1 + j,
+                                       id,
+                                       depth};
             // Farthest first below, nearest on top.
             int i = top++;
             while (i > base && stack[i - 1].key < child_entry.key) {
