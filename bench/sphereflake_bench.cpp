@@ -200,6 +200,7 @@ std::vector<std::string> bench_specs() {
     if (!g_variants) return specs;
     specs.push_back("flake-wide:walk=single");
     specs.push_back("flake-wide:walk=packet");
+    for (const char* f : {"1", "2", "8"}) specs.push_back(std::string("flake-wide:flight=") + f);
     for (Isa isa : {Isa::kAvx2, Isa::kSse2})
         if (isa != best_isa() && cpu_supports(isa))
             specs.push_back("flake-wide:isa=" + std::string(isa_name(isa)));

@@ -222,12 +222,14 @@ inline FloatRayLanes<W> to_float_rays(const RayLanes<W>& r, const UInts<W>& igno
 }
 
 /// What a walk found for each lane of a group: the float t, the sphere and its centre and
-/// radius as stored. id kNoSphere: a miss.
+/// radius as stored, and 1.0 / double(radius) (the same for every sphere of a depth, so a
+/// backend keeps it per depth instead of dividing per hit). id kNoSphere: a miss.
 template <int W>
 struct FoundLanes {
     float t[W] = {};
     std::uint32_t id[W];
     float cx[W] = {}, cy[W] = {}, cz[W] = {}, radius[W] = {};
+    double inverse_radius[W] = {};
 
     FoundLanes() {
         for (auto& i : id) i = kNoSphere;
@@ -263,7 +265,7 @@ inline void write_double_hits(const RayLanes<W>& r, const FloatRayLanes<W>& f,
                       : estimate;
         refined = disc >= splat_double(0.0) ? refined : estimate;
 
-        const Doubles inverse = splat_double(1.0) / radius;
+        const Doubles inverse = chunk<Doubles>(found.inverse_radius, c);
         const DoubleVec3 normal{(o.x + d.x * refined - centre.x) * inverse,
                                 (o.y + d.y * refined - centre.y) * inverse,
                                 (o.z + d.z * refined - centre.z) * inverse};

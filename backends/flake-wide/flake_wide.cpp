@@ -81,7 +81,8 @@ BuildStats FlakeWide::build_structure(int level) {
             wide::WideDepth{.radius = radius,
                             .radius_sq = radius * radius,
                             .bound_sq = bound * bound,
-                            .id_step = static_cast<std::uint32_t>(depth.subtree_size)};
+                            .id_step = static_cast<std::uint32_t>(depth.subtree_size),
+                            .inverse_radius = 1.0 / static_cast<double>(radius)};
     }
     s.family_count = family_count(level);
     families_.reset(new wide::Family[s.family_count]);  // raw: the generator writes each once

@@ -28,6 +28,7 @@ struct WideDepth {
     float radius_sq;        ///< radius * radius, as the sphere test computes it
     float bound_sq;         ///< squared padded subtree bound; 0 for leaves
     std::uint32_t id_step;  ///< subtree size: pre-order ids of siblings differ by this
+    double inverse_radius;  ///< 1.0 / double(radius), as to_double_hit() computes it
 };
 
 /// How a batch is walked: one ray at a time, packets of rays, or chosen per batch.

@@ -38,7 +38,9 @@ void trace_groups(const WideScene& s, std::span<const Ray> rays, Result&& result
                     if (f.id[l] == kNoSphere) continue;
                     const glm::vec3 c = packet_center<W>(s, f, l);
                     found.cx[l] = c.x, found.cy[l] = c.y, found.cz[l] = c.z;
-                    found.radius[l] = s.depths[f.depth[l]].radius;
+                    const WideDepth& depth = s.depths[f.depth[l]];
+                    found.radius[l] = depth.radius;
+                    found.inverse_radius[l] = depth.inverse_radius;
                 }
         } else {
             const GroupStart<W> start = start_group<AnyHit, Count>(s, frays, counts);
@@ -51,7 +53,9 @@ void trace_groups(const WideScene& s, std::span<const Ray> rays, Result&& result
                     if (f.id == kNoSphere) return;
                     const glm::vec3 c = found_center(s, f);
                     found.cx[l] = c.x, found.cy[l] = c.y, found.cz[l] = c.z;
-                    found.radius[l] = s.depths[static_cast<std::size_t>(f.depth)].radius;
+                    const WideDepth& depth = s.depths[static_cast<std::size_t>(f.depth)];
+                    found.radius[l] = depth.radius;
+                    found.inverse_radius[l] = depth.inverse_radius;
                 }
             };
             switch (s.in_flight) {
