@@ -109,7 +109,6 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
             counts->sphere_tests += 9 * rays_here;
             if (inner) counts->bound_tests += 9 * rays_here;
         }
-        const Ints<W> on = (lane_bit & active) != zero_u;
         const Floats<W> radius_sq = splat<W>(child.radius_sq),
                         bound_sq = splat<W>(child.bound_sq);
         const int base = top;
@@ -118,8 +117,12 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
                 project_lanes<W>(ox, oy, oz, dx, dy, dz, splat<W>(fam.x[j]), splat<W>(fam.y[j]),
                                  splat<W>(fam.z[j]));
             const std::uint32_t id = owner + 1 + j * child.id_step;
-            const Ints<W> within = on & (radius_sq - p.miss_sq >= splat<W>(0.0f));
-            if (mask_bits<W>(within)) {
+            // As bits first (a compare straight into a mask register): most children are
+            // missed by the whole packet, and only then is the vector mask built.
+            const unsigned within_bits =
+                cmp_bits<Cmp::kGe, W>(radius_sq - p.miss_sq, splat<W>(0.0f)) & active;
+            if (within_bits) {
+                const Ints<W> within = (lane_bit & within_bits) != zero_u;
                 const Floats<W> t = sphere_t_lanes<W>(p, radius_sq, tnear);
                 const UInts<W> ids = UInts<W>{} + id;
                 // better(): nearer, or as near with a lower id; never the ignored sphere.
