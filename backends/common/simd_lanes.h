@@ -69,6 +69,26 @@ inline Floats<W> load_first(const float* p, int count) {
     return v;
 }
 
+/// base[index[l]] for every lane: a gather where the variant has one.
+template <int W>
+inline Floats<W> gather(const float* base, Ints<W> index) {
+#if defined(__AVX512F__)
+    // The masked form: the plain one reads an undefined vector GCC 12 warns about.
+    if constexpr (W == 16)
+        return reinterpret_cast<Floats<W>>(
+            _mm512_mask_i32gather_ps(_mm512_setzero_ps(), 0xffff, __m512i(index), base, 4));
+#endif
+#if defined(__AVX2__)
+    if constexpr (W == 8)
+        return reinterpret_cast<Floats<W>>(_mm256_mask_i32gather_ps(
+            _mm256_setzero_ps(), base, __m256i(index),
+            _mm256_castsi256_ps(_mm256_set1_epi32(-1)), 4));
+#endif
+    Floats<W> v;
+    for (int l = 0; l < W; ++l) v[l] = base[index[l]];
+    return v;
+}
+
 /// W floats to `p`, unaligned.
 template <int W>
 inline void store(float* p, Floats<W> v) {

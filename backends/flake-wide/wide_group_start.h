@@ -24,12 +24,92 @@ struct GroupStart {
     /// Child j of the root: bit l where ray l meets its bound (and is not finished).
     unsigned meets[9] = {};
     float along[9][W], disc[9][W];  ///< the pending entry's key and bound test, per child
+
+    /// The second visit: the root's child each ray popped next (-1: none), whether it was
+    /// visited (not dropped as beyond the closest hit), and what its family left pending.
+    int second[W];
+    unsigned second_visited = 0;
+    unsigned meets2[9] = {};
+    float along2[9][W], disc2[9][W];
 };
+
+/// SingleWalker's next step for every ray with a pending child of the root: it pops the
+/// nearest (the stack's top: least b, the later push on a tie), drops it when the closest
+/// hit lies before its bound, else visits its family, a ray per lane, the 9 centres of each
+/// lane's own family gathered.
+template <bool AnyHit, bool Count, int W>
+void visit_second(const WideScene& s, const FloatRayLanes<W>& r, Floats<W> tnear,
+                  const UInts<W>& ignore, const LaneProjection<W>* proj, Floats<W>& closest,
+                  unsigned& finished, GroupStart<W>& g, TraversalCounts* counts) {
+    UInts<W> lane_bit;
+    for (int l = 0; l < W; ++l) lane_bit[l] = 1u << l;
+    const UInts<W> zero_u{};
+    Floats<W> key = splat<W>(INFINITY), key_disc{};
+    Ints<W> child = Ints<W>{} - 1;
+    for (int j = 0; j < 9; ++j) {
+        const Ints<W> nearer = ((lane_bit & g.meets[j]) != zero_u) & (proj[j].along <= key);
+        key = nearer ? proj[j].along : key;
+        key_disc = nearer ? load<W>(g.disc[j]) : key_disc;
+        child = nearer ? Ints<W>{} + j : child;
+    }
+    for (int l = 0; l < W; ++l) g.second[l] = child[l];
+    const unsigned popped = mask_bits<W>(child >= 0) & ~finished;
+    const Floats<W> to_far = key - closest;
+    const unsigned beyond = cmp_bits<Cmp::kGt, W>(to_far, splat<W>(0.0f)) &
+                            cmp_bits<Cmp::kGt, W>(to_far * to_far, key_disc);
+    unsigned visiting = popped & ~beyond;
+    g.second_visited = visiting;
+    if (!visiting) return;
+
+    const WideDepth& parent = s.depths[1];
+    const WideDepth& depth = s.depths[2];
+    const bool inner = 3 < s.level;
+    if constexpr (Count) {
+        const auto rays = static_cast<std::uint64_t>(__builtin_popcount(visiting));
+        counts->nodes += rays;
+        counts->sphere_tests += 9 * rays;
+        if (inner) counts->bound_tests += 9 * rays;
+    }
+    // Lane l visits the family of root child j: families[1 + j], its node id 1 + j * step.
+    const Ints<W> family = child + 1;
+    const UInts<W> node = UInts<W>{} + 1 + reinterpret_cast<UInts<W>>(child) * parent.id_step;
+    const float* base = s.families[0].x;
+    constexpr int kFamilyFloats = sizeof(Family) / sizeof(float);
+    const Ints<W> at = (child >= 0 ? family : Ints<W>{}) * kFamilyFloats;
+    const Floats<W> radius_sq = splat<W>(depth.radius_sq);
+    LaneProjection<W> proj2[9];
+    for (int k = 0; k < 9; ++k) {
+        proj2[k] = project_lanes<W>(r.ox, r.oy, r.oz, r.dx, r.dy, r.dz, gather<W>(base, at + k),
+                                    gather<W>(base, at + 9 + k), gather<W>(base, at + 18 + k));
+        unsigned candidates =
+            cmp_bits<Cmp::kGe, W>(radius_sq - proj2[k].miss_sq, splat<W>(0.0f)) & visiting;
+        if (!candidates) continue;
+        const Floats<W> t = sphere_t_lanes<W>(proj2[k], radius_sq, tnear);
+        candidates &= cmp_bits<Cmp::kGt, W>(t, tnear) & cmp_bits<Cmp::kLe, W>(t, closest);
+        for (; candidates; candidates &= candidates - 1) {
+            const int l = __builtin_ctz(candidates);
+            const std::uint32_t id = node[l] + 1 + static_cast<std::uint32_t>(k) * depth.id_step;
+            if (id == ignore[l] || !better(t[l], id, closest[l], g.found[l])) continue;
+            closest[l] = t[l];
+            g.found[l] = Found{t[l], id, static_cast<std::uint32_t>(family[l]), k, 2};
+            if constexpr (AnyHit) visiting &= ~(1u << l), finished |= 1u << l;
+        }
+    }
+    if (!inner) return;
+    const Floats<W> bound_sq = splat<W>(depth.bound_sq);
+    for (int k = 0; k < 9; ++k) {
+        const Floats<W> disc = bound_sq - proj2[k].miss_sq;
+        g.meets2[k] = segment_meets_ball_bits<W>(proj2[k], disc, tnear, closest) & visiting;
+        store<W>(g.along2[k], proj2[k].along);
+        store<W>(g.disc2[k], disc);
+    }
+}
 
 template <bool AnyHit, bool Count, int W = kWidth>
 GroupStart<W> start_group(const WideScene& s, const FloatRayLanes<W>& r,
                           TraversalCounts* counts) {
     GroupStart<W> g;
+    for (int& c : g.second) c = -1;
     UInts<W> lane_bit;
     for (int l = 0; l < W; ++l) lane_bit[l] = 1u << l;
     const UInts<W> zero_u{};
@@ -105,6 +185,8 @@ GroupStart<W> start_group(const WideScene& s, const FloatRayLanes<W>& r,
                 store<W>(g.disc[j], disc);
             }
             finished |= visiting & ~any;
+            visit_second<AnyHit, Count>(s, r, tnear, ignore, proj, closest, finished, g,
+                                        counts);
         } else {
             finished |= visiting;
         }

@@ -88,20 +88,42 @@ struct SingleWalker {
         // The children ray l meets as bits, gathered without a branch per child.
         unsigned children = 0;
         for (int j = 0; j < 9; ++j) children |= (g.meets[j] >> l & 1u) << j;
+        if (g.second[l] >= 0) children &= ~(1u << g.second[l]);  // popped by the group
         for (; children; children &= children - 1) {
             const auto j = static_cast<std::uint32_t>(__builtin_ctz(children));
             push_sorted(stack, 0, top,
                         StackEntry{g.along[j][l], g.disc[j][l], 1 + j, 1 + j * id_step, 1});
         }
+        if (!(g.second_visited >> l & 1u)) return;
+        // What the group's visit of root child j left: its family's children, above the
+        // rest, as step() pushes them.
+        const auto j = static_cast<std::uint32_t>(g.second[l]);
+        const std::uint32_t family = 1 + j, node = 1 + j * id_step;
+        const std::uint32_t child_step = s.depths[2].id_step;
+        const int base = top;
+        unsigned grandchildren = 0;
+        for (int k = 0; k < 9; ++k) grandchildren |= (g.meets2[k] >> l & 1u) << k;
+        for (; grandchildren; grandchildren &= grandchildren - 1) {
+            const auto k = static_cast<std::uint32_t>(__builtin_ctz(grandchildren));
+            __builtin_prefetch(&s.families[9 * family + 1 + k]);
+            push_sorted(stack, base, top,
+                        StackEntry{g.along2[k][l], g.disc2[k][l], 9 * family + 1 + k,
+                                   node + 1 + k * child_step, 2});
+        }
     }
 
-    /// Pops one pending family and visits it.
+    /// Pops pending families until one is not beyond the closest hit, and visits it.
     [[gnu::always_inline]] inline void step(const WideScene& s, TraversalCounts* counts) {
-        const StackEntry e = stack[--top];
         // Entered beyond the closest hit: b - sqrt(disc) > closest, without the root. As near
-        // as the hit is kept: a lower id may still tie.
-        const float to_far = e.along - closest;
-        if (to_far > 0 && to_far * to_far > e.disc) return;
+        // as the hit is kept: a lower id may still tie. Dropped entries are skipped here, not
+        // one per turn of the walkers: after a hit most pending entries are dropped.
+        StackEntry e;
+        for (;;) {
+            e = stack[--top];
+            const float to_far = e.along - closest;
+            if (!(to_far > 0 && to_far * to_far > e.disc)) break;
+            if (top == 0) return;
+        }
         const Floats<W> ox = splat<W>(r.origin.x), oy = splat<W>(r.origin.y),
                         oz = splat<W>(r.origin.z), dx = splat<W>(r.direction.x),
                         dy = splat<W>(r.direction.y), dz = splat<W>(r.direction.z),
@@ -183,6 +205,10 @@ void walk_interleaved(const WideScene& s, const FloatRay* rays, int n, const Sta
                 continue;
             }
             w[i].resume(s, rays[next], g, next);
+            if (w[i].done()) {  // the group's visits left it nothing
+                done(next, w[i].found);
+                continue;
+            }
             ray_of[i] = next++;
             ++running;
             return;
