@@ -24,19 +24,6 @@ wide::WideKernels kernels_for(Isa isa) {
     return wide::wide_kernels_sse2();
 }
 
-/// The breadth-first index of the node with pre-order id `id` at `depth`: descend from the
-/// root, reading each step's child number off the pre-order offsets.
-std::uint64_t breadth_first_index(const FlakeLayout& layout, std::uint64_t id, int depth) {
-    std::uint64_t bfs = 0, rest = id;
-    for (int d = 1; d <= depth; ++d) {
-        const std::uint64_t step = layout.depth(d).subtree_size;
-        rest -= 1;
-        bfs = 9 * bfs + 1 + rest / step;
-        rest %= step;
-    }
-    return bfs;
-}
-
 }  // namespace
 
 FlakeWide::FlakeWide(const std::string& options) : isa_(best_isa()) {
@@ -85,15 +72,17 @@ BuildStats FlakeWide::build_structure(int level) {
                             .inverse_radius = 1.0 / static_cast<double>(radius)};
     }
     s.family_count = family_count(level);
-    families_.reset(new wide::Family[s.family_count]);  // raw: the generator writes each once
-    wide::Family* families = families_.get();
+    // Uninitialised, pre-faulted pages (core/large_array.h): the generator writes every lane.
+    families_ = LargeArray<wide::Family>(s.family_count);
+    wide::Family* families = families_.data();
     generate_flake(layout, [&](const FlakeNode& n) {
         const glm::vec3 c(n.center);
         if (n.depth == 0) {
             s.root_center = c;
             return;
         }
-        const std::uint64_t slot = breadth_first_index(layout, n.index, n.depth) - 1;
+        // Breadth-first node k (k >= 1) is lane (k - 1) % 9 of family (k - 1) / 9.
+        const std::uint64_t slot = n.breadth_index - 1;
         wide::Family& f = families[slot / 9];
         const std::size_t lane = slot % 9;
         f.x[lane] = c.x, f.y[lane] = c.y, f.z[lane] = c.z;

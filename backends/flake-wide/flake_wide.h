@@ -5,12 +5,12 @@
 // visiting hit children nearest first. Walks for SSE2, AVX2 and AVX-512 are all built in; the
 // widest the CPU runs is used unless "isa=" forces one.
 
-#include <memory>
 #include <string>
 
 #include "backends/common/isa.h"
 #include "backends/flake-wide/wide_scene.h"
 #include "core/backend.h"
+#include "core/large_array.h"
 
 namespace sphereflake {
 
@@ -31,7 +31,7 @@ class FlakeWide final : public Backend {
 
     Isa isa_;
     wide::WideKernels kernels_;
-    std::unique_ptr<wide::Family[]> families_;
+    LargeArray<wide::Family> families_;
     wide::WideScene scene_;
 };
 
