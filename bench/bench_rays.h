@@ -29,7 +29,7 @@ struct HitChecksum {
     std::uint64_t hits = 0;
     double sum_t = 0;
     std::uint64_t sum_ids = 0;
-    std::vector<std::uint32_t> spheres;  ///< per ray, for agreement counts
+    std::vector<SphereId> spheres;  ///< per ray, for agreement counts
 
     /// Share of rays on which both name the same sphere (or both miss).
     double agreement(const HitChecksum& other) const;

@@ -24,7 +24,10 @@ struct FloatRay {
     float tnear;
     float tfar;
     double t_base;  ///< the double distance the origin was moved by; t = t_base + float t
-    std::uint32_t ignore_sphere;
+    /// The ignored sphere as the stored layouts' 32-bit id (narrow_sphere_id(): kNoSphere
+    /// and ids beyond 32 bits, which no stored sphere has, become kNoStoredSphere). A layout
+    /// with 64-bit ids (flake-procedural) reads Ray::ignore_sphere itself.
+    StoredSphereId ignore_sphere;
     bool traceable;  ///< false for NaN/inf rays: the backend reports a miss
 };
 
@@ -44,7 +47,7 @@ inline constexpr double kRebaseMargin = 1.0;
 
 [[gnu::always_inline]] inline FloatRay to_float_ray(const Ray& ray, SceneBall scene) {
     FloatRay out{};
-    out.ignore_sphere = ray.ignore_sphere;
+    out.ignore_sphere = narrow_sphere_id(ray.ignore_sphere);
     out.traceable = ray_is_traceable(ray);
     if (!out.traceable) return out;
 
@@ -71,7 +74,7 @@ inline constexpr double kRebaseMargin = 1.0;
 /// sphere's own coordinates.
 [[gnu::always_inline]] inline Hit to_double_hit(const Ray& ray, const FloatRay& fray, float t,
                                                 const glm::vec3& center, float radius,
-                                                std::uint32_t sphere) {
+                                                SphereId sphere) {
     const glm::dvec3 c(center);
     const double r = radius;
     const double estimate = fray.t_base + static_cast<double>(t);

@@ -35,7 +35,7 @@ namespace sphereflake {
 
 /// The 2005 hit record: p = o + d t, n = (p - c) * (1 / r).
 inline Hit hit_2005(const Ray& ray, double t, const glm::dvec3& center, double radius,
-                    std::uint32_t sphere) {
+                    SphereId sphere) {
     const glm::dvec3 p = ray.origin + ray.direction * t;
     return Hit{t, (p - center) * (1.0 / radius), sphere};
 }

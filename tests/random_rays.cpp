@@ -58,7 +58,7 @@ std::vector<Ray> random_rays(RayOrigins origins, std::size_t count, std::uint64_
                 ray.origin = s.center + normal * s.radius;
                 ray.direction = random.unit_vector();
                 if (dot(ray.direction, normal) < 0) ray.direction = -ray.direction;
-                ray.ignore_sphere = static_cast<std::uint32_t>(s.index);
+                ray.ignore_sphere = s.index;
                 break;
             }
         }

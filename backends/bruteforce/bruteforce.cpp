@@ -44,10 +44,10 @@ template <Arithmetic A>
 template <bool AnyHit>
 std::uint32_t BruteForce<A>::closest_sphere(const Ray& ray, Hit* hit) const {
     const auto count = static_cast<std::uint32_t>(centers_.size());
-    std::uint32_t found = kNoSphere;
+    std::uint32_t found = kNoStoredSphere;
     if constexpr (A == Arithmetic::kRobustFloat) {
         const FloatRay fray = to_float_ray(ray, kFlakeSceneBall);
-        if (!fray.traceable) return kNoSphere;
+        if (!fray.traceable) return kNoStoredSphere;
         float closest = fray.tfar;
         for (std::uint32_t i = 0; i < count; ++i) {
             if (i == fray.ignore_sphere) continue;
@@ -59,10 +59,10 @@ std::uint32_t BruteForce<A>::closest_sphere(const Ray& ray, Hit* hit) const {
                 if constexpr (AnyHit) return found;
             }
         }
-        if (hit && found != kNoSphere)
+        if (hit && found != kNoStoredSphere)
             *hit = to_double_hit(ray, fray, closest, centers_[found], radii_[found], found);
     } else {
-        if (!ray_is_traceable(ray)) return kNoSphere;
+        if (!ray_is_traceable(ray)) return kNoStoredSphere;
         double closest = ray.tfar;
         for (std::uint32_t i = 0; i < count; ++i) {
             if (i == ray.ignore_sphere) continue;
@@ -75,7 +75,7 @@ std::uint32_t BruteForce<A>::closest_sphere(const Ray& ray, Hit* hit) const {
                 if constexpr (AnyHit) return found;
             }
         }
-        if (hit && found != kNoSphere)
+        if (hit && found != kNoStoredSphere)
             *hit = hit_2005(ray, closest, centers_[found], radii_[found], found);
     }
     return found;
@@ -92,7 +92,7 @@ void BruteForce<A>::intersect(std::span<const Ray> rays, std::span<Hit> hits) co
 template <Arithmetic A>
 void BruteForce<A>::occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const {
     for (std::size_t k = 0; k < rays.size(); ++k)
-        blocked[k] = closest_sphere<true>(rays[k], nullptr) != kNoSphere;
+        blocked[k] = closest_sphere<true>(rays[k], nullptr) != kNoStoredSphere;
 }
 
 template class BruteForce<Arithmetic::kRobustFloat>;

@@ -30,7 +30,7 @@ using namespace ::sphereflake::SPHEREFLAKE_ISA_NS;
 /// The closest hit so far: distance, sphere id (for the tie rule) and leaf slot.
 struct Closest {
     float t;
-    std::uint32_t sphere = kNoSphere;
+    std::uint32_t sphere = kNoStoredSphere;
     std::uint32_t slot = 0;
 };
 
@@ -77,7 +77,7 @@ inline bool test_leaf(const LeafSphere* spheres, std::uint32_t first, std::uint3
             }
         } else {
             const float t = sphere_hit(p, radius[sphere.depth()], r.tnear, next_up(c.t));
-            if (t < c.t || (t == c.t && c.sphere != kNoSphere && id < c.sphere))
+            if (t < c.t || (t == c.t && c.sphere != kNoStoredSphere && id < c.sphere))
                 c = Closest{t, id, s};
         }
     }
@@ -107,7 +107,7 @@ struct Entries {
                 Walker::template walk<false, false>(tree, r, c, nullptr);
             },
             [&](std::size_t k, const FloatRay& r, const Closest& c) {
-                if (c.sphere == kNoSphere) {
+                if (c.sphere == kNoStoredSphere) {
                     hits[k] = Hit{};
                     return;
                 }
@@ -124,7 +124,7 @@ struct Entries {
                 Walker::template walk<true, false>(tree, r, c, nullptr);
             },
             [&](std::size_t k, const FloatRay&, const Closest& c) {
-                blocked[k] = c.sphere != kNoSphere;
+                blocked[k] = c.sphere != kNoStoredSphere;
             });
     }
     static void count(const Tree& tree, std::span<const Ray> rays, bool any_hit,

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <type_traits>
 
 #include "backends/common/simd_lanes.h"
@@ -144,8 +145,7 @@ inline Doubles gather_field(const Ray* rays, Longs index, std::size_t offset) {
         _mm256_i64gather_pd(reinterpret_cast<const double*>(base), __m256i(bytes), 1));
 #else
     Doubles v;
-    for (int l = 0; l < kDoubleWidth; ++l)
-        std::memcpy(&v[l], base + bytes[l], sizeof(double));
+    for (int l = 0; l < kDoubleWidth; ++l) std::memcpy(&v[l], base + bytes[l], sizeof(double));
     return v;
 #endif
 }
@@ -165,8 +165,9 @@ inline RayLanes<W> load_rays(const Ray* rays, int n, UInts<W>& ignore) {
         put_chunk(r.tnear, c, gather_field(rays, index, offsetof(Ray, tnear)));
         put_chunk(r.tfar, c, gather_field(rays, index, offsetof(Ray, tfar)));
     }
-    ignore = UInts<W>{} + kNoSphere;
-    for (int l = 0; l < n; ++l) ignore[l] = rays[l].ignore_sphere;
+    // 32-bit lanes: the stored layouts' ids (narrow_sphere_id(), core/ray.h).
+    ignore = UInts<W>{} + kNoStoredSphere;
+    for (int l = 0; l < n; ++l) ignore[l] = narrow_sphere_id(rays[l].ignore_sphere);
     return r;
 }
 
@@ -222,22 +223,25 @@ inline FloatRayLanes<W> to_float_rays(const RayLanes<W>& r, const UInts<W>& igno
 }
 
 /// What a walk found for each lane of a group: the float t, the sphere and its centre and
-/// radius as stored. id kNoSphere: a miss.
-template <int W>
+/// radius as stored. `Id` is the layout's own id: the stored layouts' 32 bits, or SphereId.
+/// id kNone (kNoStoredSphere, or kNoSphere): a miss.
+template <int W, typename Id = StoredSphereId>
 struct FoundLanes {
+    static constexpr Id kNone = std::numeric_limits<Id>::max();
     float t[W] = {};
-    std::uint32_t id[W];
+    Id id[W];
     float cx[W] = {}, cy[W] = {}, cz[W] = {}, radius[W] = {};
 
     FoundLanes() {
-        for (auto& i : id) i = kNoSphere;
+        for (auto& i : id) i = kNone;
     }
 };
 
-/// to_double_hit() of every lane with a hit, written to hits[0, n); misses get Hit{}.
-template <int W>
+/// to_double_hit() of every lane with a hit, written to hits[0, n) with the id widened to
+/// SphereId; misses get Hit{}.
+template <int W, typename Id>
 inline void write_double_hits(const RayLanes<W>& r, const FloatRayLanes<W>& f,
-                              const FoundLanes<W>& found, Hit* hits) {
+                              const FoundLanes<W, Id>& found, Hit* hits) {
     for (int c = 0; c * kDoubleWidth < f.n; ++c) {
         const auto widen = [&](const float* lanes) {
             return __builtin_convertvector(chunk<HalfFloats>(lanes, c), Doubles);
@@ -270,11 +274,12 @@ inline void write_double_hits(const RayLanes<W>& r, const FloatRayLanes<W>& f,
         for (int i = 0; i < kDoubleWidth; ++i) {
             const int l = c * kDoubleWidth + i;
             if (l >= f.n) break;
-            if (found.id[l] == kNoSphere) {
+            if (found.id[l] == found.kNone) {
                 hits[l] = Hit{};
                 continue;
             }
-            hits[l] = Hit{refined[i], {normal.x[i], normal.y[i], normal.z[i]}, found.id[l]};
+            hits[l] =
+                Hit{refined[i], {normal.x[i], normal.y[i], normal.z[i]}, SphereId{found.id[l]}};
         }
     }
 }

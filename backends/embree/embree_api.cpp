@@ -203,7 +203,7 @@ RTCRayHit to_rtc_rayhit(const FloatRay& r) {
 }
 
 EmbreeAnswer answer(const RTCRayHit& rh) {
-    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {kNoSphere, INFINITY};
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {kNoStoredSphere, INFINITY};
     return {rh.hit.primID, rh.ray.tfar};
 }
 
@@ -232,7 +232,7 @@ void intersect_packets(std::span<const FloatRay> rays, std::span<EmbreeAnswer> o
         call(valid, packet);
         for (std::size_t l = 0; l < n; ++l)
             out[k0 + l] = packet.hit.geomID[l] == RTC_INVALID_GEOMETRY_ID
-                              ? EmbreeAnswer{kNoSphere, INFINITY}
+                              ? EmbreeAnswer{kNoStoredSphere, INFINITY}
                               : EmbreeAnswer{packet.hit.primID[l], packet.ray.tfar[l]};
     }
 }

@@ -20,7 +20,7 @@ struct EmbreeError : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
-/// One float ray's answer from Embree: sphere id (kNoSphere for a miss) and float t.
+/// One float ray's answer from Embree: sphere id (kNoStoredSphere for a miss) and float t.
 struct EmbreeAnswer {
     std::uint32_t sphere;
     float t;

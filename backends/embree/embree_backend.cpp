@@ -104,7 +104,7 @@ void EmbreeBackend<G>::intersect(std::span<const Ray> rays, std::span<Hit> hits)
     std::vector<EmbreeAnswer> answers(batch.rays.size());
     scene_->intersect(batch.rays, answers);
     for (std::size_t m = 0; m < answers.size(); ++m) {
-        if (answers[m].sphere == kNoSphere) continue;
+        if (answers[m].sphere == kNoStoredSphere) continue;
         const std::size_t k = batch.source[m];
         const glm::vec4& s = spheres_[answers[m].sphere];
         hits[k] = to_double_hit(rays[k], batch.rays[m], answers[m].t, glm::vec3(s), s.w,

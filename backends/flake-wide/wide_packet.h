@@ -26,15 +26,15 @@ struct PacketEntry {
 template <int W>
 struct PacketFound {
     Floats<W> t;
-    UInts<W> id;     ///< kNoSphere: miss
-    UInts<W> slot;   ///< 9 * family + lane of the sphere's centre; kNoSphere: the root
+    UInts<W> id;     ///< kNoStoredSphere: miss
+    UInts<W> slot;   ///< 9 * family + lane of the sphere's centre; kNoStoredSphere: the root
     UInts<W> depth;  ///< the sphere's depth
 };
 
 /// The centre of lane l's sphere.
 template <int W>
 inline glm::vec3 packet_center(const WideScene& s, const PacketFound<W>& f, int l) {
-    if (f.slot[l] == kNoSphere) return s.root_center;
+    if (f.slot[l] == kNoStoredSphere) return s.root_center;
     const Family& fam = s.families[f.slot[l] / 9];
     const std::uint32_t j = f.slot[l] % 9;
     return {fam.x[j], fam.y[j], fam.z[j]};
@@ -43,8 +43,8 @@ inline glm::vec3 packet_center(const WideScene& s, const PacketFound<W>& f, int 
 template <bool AnyHit, bool Count, int W = kWidth>
 PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
                            TraversalCounts* counts) {
-    PacketFound<W> found{splat<W>(0.0f), UInts<W>{} + kNoSphere, UInts<W>{} + kNoSphere,
-                         UInts<W>{}};
+    PacketFound<W> found{splat<W>(0.0f), UInts<W>{} + kNoStoredSphere,
+                         UInts<W>{} + kNoStoredSphere, UInts<W>{}};
     if constexpr (Count) ++counts->packets;
     UInts<W> lane_bit;
     for (int l = 0; l < W; ++l) lane_bit[l] = 1u << l;
@@ -55,7 +55,7 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
     const Floats<W> ox = r.ox, oy = r.oy, oz = r.oz, dx = r.dx, dy = r.dy, dz = r.dz;
     const Floats<W> tnear = traced ? r.tnear : splat<W>(INFINITY);
     Floats<W> closest = traced ? r.tfar : splat<W>(-INFINITY);
-    const UInts<W> ignore = traced ? r.ignore : UInts<W>{} + kNoSphere;
+    const UInts<W> ignore = traced ? r.ignore : UInts<W>{} + kNoStoredSphere;
     // test_root() for every lane: the root sphere (id 0), then the root's bound.
     const LaneProjection<W> root =
         project_lanes<W>(ox, oy, oz, dx, dy, dz, splat<W>(s.root_center.x),
@@ -119,7 +119,7 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
                 const Ints<W> accept =
                     within & (t > tnear) & (ids != ignore) &
                     ((t < closest) |
-                     ((t == closest) & (found.id != kNoSphere) & (ids < found.id)));
+                     ((t == closest) & (found.id != kNoStoredSphere) & (ids < found.id)));
                 if (const unsigned bits = mask_bits<W>(accept)) {
                     found.t = accept ? t : found.t;
                     found.id = accept ? ids : found.id;

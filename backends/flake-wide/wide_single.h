@@ -18,7 +18,7 @@ using namespace sphereflake::SPHEREFLAKE_ISA_NS;
 /// A walk's answer for one ray: the sphere, its float t, where its centre is stored.
 struct Found {
     float t = 0;
-    std::uint32_t id = kNoSphere;
+    std::uint32_t id = kNoStoredSphere;
     std::uint32_t family = 0;
     int lane = -1;  ///< -1: the root
     int depth = 0;
@@ -56,7 +56,7 @@ inline void push_sorted(StackEntry* stack, int base, int& top, const StackEntry&
 /// Accepts a hit when it is nearer, or as near with a lower id (the order backends promise);
 /// t == tfar before any hit is outside the segment.
 inline bool better(float t, std::uint32_t id, float closest, const Found& found) {
-    return t < closest || (t == closest && found.id != kNoSphere && id < found.id);
+    return t < closest || (t == closest && found.id != kNoStoredSphere && id < found.id);
 }
 
 /// The root sphere and bound, scalar; false when the ray misses the whole flake (or an

@@ -34,7 +34,7 @@ void trace_groups(const WideScene& s, std::span<const Ray> rays, Result&& result
             std::memcpy(found.id, &f.id, sizeof found.id);
             if constexpr (!AnyHit && !Count)
                 for (int l = 0; l < n; ++l) {
-                    if (f.id[l] == kNoSphere) continue;
+                    if (f.id[l] == kNoStoredSphere) continue;
                     const glm::vec3 c = packet_center<W>(s, f, l);
                     found.cx[l] = c.x, found.cy[l] = c.y, found.cz[l] = c.z;
                     found.radius[l] = s.depths[f.depth[l]].radius;
@@ -46,7 +46,7 @@ void trace_groups(const WideScene& s, std::span<const Ray> rays, Result&& result
                 found.t[l] = f.t;
                 found.id[l] = f.id;
                 if constexpr (!AnyHit && !Count) {
-                    if (f.id == kNoSphere) return;
+                    if (f.id == kNoStoredSphere) return;
                     const glm::vec3 c = found_center(s, f);
                     found.cx[l] = c.x, found.cy[l] = c.y, found.cz[l] = c.z;
                     found.radius[l] = s.depths[static_cast<std::size_t>(f.depth)].radius;
@@ -86,7 +86,7 @@ void occluded(const WideScene& s, std::span<const Ray> rays, std::span<std::uint
         s, rays,
         [&](std::size_t k0, const RayLanes<W>&, const FloatRayLanes<W>& frays,
             const FoundLanes<W>& found) {
-            for (int l = 0; l < frays.n; ++l) blocked[k0 + l] = found.id[l] != kNoSphere;
+            for (int l = 0; l < frays.n; ++l) blocked[k0 + l] = found.id[l] != kNoStoredSphere;
         },
         nullptr);
 }

@@ -36,7 +36,7 @@ std::uint32_t SkipArray2005::walk(const Ray& ray, double& closest_out,
     const std::uint64_t ignore = ray.ignore_sphere, count = count_;
     const SkipNode2005* const nodes = nodes_.get();
     double closest = closest_out;
-    std::uint32_t found = kNoSphere;
+    std::uint32_t found = kNoStoredSphere;
     std::uint64_t i = 0;
     while (i < count) {
         const SkipNode2005& node = nodes[i];
@@ -69,7 +69,7 @@ void SkipArray2005::intersect(std::span<const Ray> rays, std::span<Hit> hits) co
         if (!ray_is_traceable(ray)) continue;
         double closest = ray.tfar;
         const std::uint32_t found = walk<false>(ray, closest);
-        if (found == kNoSphere) continue;
+        if (found == kNoStoredSphere) continue;
         hit = hit_2005(ray, closest, nodes_[found].center, nodes_[found].radius, found);
     }
 }
@@ -77,7 +77,8 @@ void SkipArray2005::intersect(std::span<const Ray> rays, std::span<Hit> hits) co
 void SkipArray2005::occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const {
     for (std::size_t k = 0; k < rays.size(); ++k) {
         double closest = rays[k].tfar;
-        blocked[k] = ray_is_traceable(rays[k]) && walk<true>(rays[k], closest) != kNoSphere;
+        blocked[k] =
+            ray_is_traceable(rays[k]) && walk<true>(rays[k], closest) != kNoStoredSphere;
     }
 }
 

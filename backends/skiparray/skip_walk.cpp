@@ -34,7 +34,7 @@ void walk_packet(const SkipScene& s, const FloatRay* rays, int n, float* closest
                                           closest = splat<W>(-INFINITY);
     unsigned live = 0;
     for (int l = 0; l < n; ++l) {
-        found[l] = kNoSphere;
+        found[l] = kNoStoredSphere;
         if (!rays[l].traceable) continue;
         const FloatRay& r = rays[l];
         ox[l] = r.origin.x, oy[l] = r.origin.y, oz[l] = r.origin.z;
@@ -111,7 +111,7 @@ void intersect(const SkipScene& s, std::span<const Ray> rays, std::span<Hit> hit
     trace_packets<false, false>(
         s, rays,
         [&](std::size_t k, const FloatRay& fray, float t, std::uint32_t id) {
-            if (id == kNoSphere) {
+            if (id == kNoStoredSphere) {
                 hits[k] = Hit{};
                 return;
             }
@@ -126,7 +126,7 @@ void occluded(const SkipScene& s, std::span<const Ray> rays, std::span<std::uint
     trace_packets<true, false>(
         s, rays,
         [&](std::size_t k, const FloatRay&, float, std::uint32_t id) {
-            blocked[k] = id != kNoSphere;
+            blocked[k] = id != kNoStoredSphere;
         },
         nullptr);
 }
