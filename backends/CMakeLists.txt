@@ -13,7 +13,13 @@ add_library(sphereflake_flake_wide STATIC flake-wide/flake_wide.cpp)
 sphereflake_isa_variants(sphereflake_flake_wide wide_kernels flake-wide/wide_walk.cpp)
 target_link_libraries(sphereflake_flake_wide PUBLIC sphereflake_simd_common)
 
-foreach(backend skiparray skiparray_2005 bruteforce simd_common flake_wide)
+# No sphere stored: each family placed during the walk (levels past any memory, 64-bit ids).
+add_library(sphereflake_flake_procedural STATIC flake-procedural/flake_procedural.cpp)
+sphereflake_isa_variants(sphereflake_flake_procedural procedural_kernels
+    flake-procedural/procedural_walk.cpp)
+target_link_libraries(sphereflake_flake_procedural PUBLIC sphereflake_simd_common)
+
+foreach(backend skiparray skiparray_2005 bruteforce simd_common flake_wide flake_procedural)
     target_link_libraries(sphereflake_${backend} PUBLIC sphereflake::core)
 endforeach()
 
@@ -21,7 +27,7 @@ add_library(sphereflake_backends STATIC registry.cpp)
 add_library(sphereflake::backends ALIAS sphereflake_backends)
 target_link_libraries(sphereflake_backends PUBLIC
     sphereflake_skiparray sphereflake_skiparray_2005 sphereflake_bruteforce
-    sphereflake_flake_wide)
+    sphereflake_flake_wide sphereflake_flake_procedural)
 
 # Embree 4 first, Embree 3 (Debian 12) otherwise; only backends/embree/ sees its headers.
 find_package(embree 3 REQUIRED)

@@ -11,6 +11,7 @@
 #include "backends/bvh/bvh_wide.h"
 #include "backends/common/isa.h"
 #include "backends/embree/embree_backend.h"
+#include "backends/flake-procedural/flake_procedural.h"
 #include "backends/flake-wide/flake_wide.h"
 #include "backends/skiparray-2005/skiparray_2005.h"
 #include "backends/skiparray/skiparray.h"
@@ -69,6 +70,19 @@ std::span<const BackendInfo> backend_registry() {
                 return std::make_unique<FlakeWide>(options);
             },
             "bruteforce"},
+        BackendInfo{
+            "flake-procedural",
+            "no spheres stored: the 9-ary tree walked nearest first, each family placed "
+            "during the walk with the generator's double arithmetic (bit-identical to "
+            "skiparray; levels 1-" +
+                std::to_string(kMaxProceduralLevel) +
+                ", 64-bit ids); isa=" + std::string(isa_name(best_isa())) +
+                " (this CPU: " + supported_isa_names() + ")",
+            kMaxProceduralLevel, &FlakeProcedural::estimate_bytes,
+            [](const std::string& options) -> std::unique_ptr<Backend> {
+                return std::make_unique<FlakeProcedural>(options);
+            },
+            "bruteforce", std::nullopt, "flake-procedural's float centres can separate"},
         BackendInfo{"skiparray",
                     "stackless skip-array walk in float: 16-byte nodes, tight per-depth "
                     "bounds, robust sphere test; isa=" +

@@ -37,9 +37,8 @@ std::string file_stem(const std::string& spec) {
 void check_spec(const std::string& flag, const std::string& spec, int level) {
     if (const std::string error = check_backend_spec(spec); !error.empty())
         throw UsageError(flag + ": " + error);
-    if (level > find_backend(spec)->max_level)
-        throw UsageError(flag + ": '" + spec + "' takes levels 1 to " +
-                         std::to_string(find_backend(spec)->max_level));
+    if (const std::string error = level_error(*find_backend(spec), spec, level); !error.empty())
+        throw UsageError(flag + ": " + error);
 }
 
 /// --backends keys (a comma list, so no options: their own commas would split them), then

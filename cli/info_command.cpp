@@ -24,8 +24,9 @@ int run_info(int level) {
     if (available) std::printf("memory available: %s\n", format_bytes(*available).c_str());
     for (const BackendInfo& info : backend_registry()) {
         if (level > info.max_level) {
-            std::printf("  %-16s not available above level %d\n", info.key.c_str(),
-                        info.max_level);
+            std::printf("  %-16s not available above level %d%s%s\n", info.key.c_str(),
+                        info.max_level, info.max_level_reason.empty() ? "" : ": deeper than ",
+                        info.max_level_reason.c_str());
             continue;
         }
         const std::uint64_t bytes = info.estimate_bytes(level);

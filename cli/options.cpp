@@ -56,7 +56,7 @@ CLI::Validator finite_number_in(double low, double high) {
 
 void add_level_option(CLI::App& command, int& level) {
     command.add_option("--level", level, "Flake levels: (9^N - 1) / 8 spheres")
-        ->check(whole_number_in(1, kMaxFlakeLevel))
+        ->check(whole_number_in(1, kMaxCountableLevel))
         ->capture_default_str();
 }
 
@@ -148,10 +148,8 @@ void add_tolerance_options(CLI::App& command, Tolerance& t) {
 void finish_render_options(RenderOptions& o) {
     parse_size(o.size, o.view);
     const BackendInfo* backend = find_backend(o.backend);
-    if (o.level > backend->max_level)
-        throw UsageError("--level: backend '" + o.backend + "' takes levels 1 to " +
-                         std::to_string(backend->max_level) + ", got " +
-                         std::to_string(o.level));
+    if (const std::string error = level_error(*backend, o.backend, o.level); !error.empty())
+        throw UsageError("--level: " + error);
     if (!o.heatmap.empty()) {
         o.heatmap_kind = parse_cost_kind(o.heatmap);
         if (!o.heatmap_kind)

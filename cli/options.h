@@ -30,7 +30,8 @@ struct RenderOptions {
     std::optional<CostKind> heatmap_kind;  ///< parsed from `heatmap`
 };
 
-/// Adds --level to `command`, bound to `level`, accepting 1 to kMaxFlakeLevel.
+/// Adds --level to `command`, bound to `level`, accepting 1 to kMaxCountableLevel (each
+/// backend then names its own limit).
 void add_level_option(CLI::App& command, int& level);
 
 /// Adds what every rendering command takes: level, size, spp, threads.

@@ -1,6 +1,7 @@
 #include "core/backend.h"
 
 #include <chrono>
+#include <string>
 
 namespace sphereflake {
 
@@ -10,6 +11,15 @@ void Backend::build(int level) {
     stats.build_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stats_ = stats;
+}
+
+std::string level_error(const BackendInfo& info, std::string_view spec, int level) {
+    if (level <= info.max_level) return "";
+    if (!info.max_level_reason.empty())
+        return "level " + std::to_string(level) + " is deeper than " + info.max_level_reason +
+               " (deepest: " + std::to_string(info.max_level) + ")";
+    return "backend '" + std::string(spec) + "' takes levels 1 to " +
+           std::to_string(info.max_level) + ", got " + std::to_string(level);
 }
 
 }  // namespace sphereflake

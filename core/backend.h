@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "core/ray.h"
 
@@ -105,6 +106,14 @@ struct BackendInfo {
     /// compare's tolerance against the default backend for a backend that differs from it
     /// by design, measured (the registry says where); nullopt: it must be identical.
     std::optional<CompareTolerance> tolerance_vs_default = std::nullopt;
+    /// Why max_level is where it is, when it is not memory, completing "level N is deeper
+    /// than ..." (flake-procedural: "flake-procedural's float centres can separate"); empty:
+    /// the plain "takes levels 1 to N".
+    std::string max_level_reason = "";
 };
+
+/// The one-line complaint about `level` for the backend `spec` (an entry's key, maybe with
+/// options), or "" when the backend takes the level.
+std::string level_error(const BackendInfo& info, std::string_view spec, int level);
 
 }  // namespace sphereflake

@@ -11,10 +11,22 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/ray.h"
+
 namespace sphereflake {
 
-/// The deepest level any backend could hold on a 64-bit machine; memory decides the rest.
+/// The deepest level a layout that stores its spheres could hold on a 64-bit machine;
+/// memory decides the rest. Sizes the stored layouts' per-depth tables and stacks.
 inline constexpr int kMaxFlakeLevel = 11;
+
+/// The deepest level at which float centres still separate neighbouring spheres: the
+/// procedural layout (which stores nothing) stops there. Measured, with the criterion, in
+/// docs/layouts.md ("Float separation limit") and checked by tests/float_separation_test.cpp.
+inline constexpr int kMaxProceduralLevel = 15;
+
+/// The deepest level whose sphere count, ids and 9^level fit 64 bits: what the command line
+/// accepts at all, so that each backend can name its own limit.
+inline constexpr int kMaxCountableLevel = 20;
 
 /// Spheres in a flake of `level` levels: (9^level - 1) / 8.
 constexpr std::uint64_t flake_sphere_count(int level) {
@@ -22,6 +34,11 @@ constexpr std::uint64_t flake_sphere_count(int level) {
     for (int i = 0; i < level; ++i) count = count * 9 + 1;
     return count;
 }
+
+// Every id of every level a stored layout can hold fits its 32 bits, below its sentinel.
+static_assert(flake_sphere_count(kMaxFlakeLevel) - 1 < kNoStoredSphere);
+static_assert(kMaxFlakeLevel <= kMaxProceduralLevel &&
+              kMaxProceduralLevel <= kMaxCountableLevel);
 
 /// One sphere of the flake as the generator hands it to a sink.
 struct FlakeNode {
@@ -45,6 +62,7 @@ struct FlakeDepth {
 /// Per-depth table of a flake: radius, height, exact skip and 2005 skip.
 class FlakeLayout {
   public:
+    /// `level` from 1 to kMaxProceduralLevel (std::invalid_argument otherwise).
     explicit FlakeLayout(int level);
     int level() const { return level_; }
     std::uint64_t sphere_count() const { return depths_[0].subtree_size; }
@@ -52,7 +70,7 @@ class FlakeLayout {
 
   private:
     int level_;
-    std::array<FlakeDepth, kMaxFlakeLevel> depths_{};
+    std::array<FlakeDepth, kMaxProceduralLevel> depths_{};
 };
 
 namespace detail {

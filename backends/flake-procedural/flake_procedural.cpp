@@ -1,0 +1,95 @@
+#include "backends/flake-procedural/flake_procedural.h"
+
+#include <stdexcept>
+#include <string_view>
+
+#include "core/flake_bounds.h"
+
+namespace sphereflake {
+namespace {
+
+procedural::ProceduralKernels kernels_for(Isa isa) {
+    switch (isa) {
+        case Isa::kAvx512:
+            return procedural::procedural_kernels_avx512();
+        case Isa::kAvx2:
+            return procedural::procedural_kernels_avx2();
+        case Isa::kSse2:
+            break;
+    }
+    return procedural::procedural_kernels_sse2();
+}
+
+}  // namespace
+
+FlakeProcedural::FlakeProcedural(const std::string& options) : isa_(best_isa()) {
+    std::string_view rest = options;
+    while (!rest.empty()) {
+        const auto comma = rest.find(',');
+        const std::string_view word = rest.substr(0, comma);
+        rest = comma == std::string_view::npos ? "" : rest.substr(comma + 1);
+        if (word.rfind("isa=", 0) == 0) {
+            isa_ = parse_isa(word.substr(4));
+        } else if (word == "flight=1" || word == "flight=2" || word == "flight=4" ||
+                   word == "flight=8") {
+            scene_.in_flight = word.back() - '0';
+        } else {
+            throw std::invalid_argument("flake-procedural: unknown option '" +
+                                        std::string(word) +
+                                        "'; allowed: isa=sse2|avx2|avx512, flight=1|2|4|8");
+        }
+    }
+    kernels_ = kernels_for(isa_);
+}
+
+std::uint64_t FlakeProcedural::estimate_bytes(int /*level*/) {
+    return sizeof(procedural::ProceduralScene);
+}
+
+BuildStats FlakeProcedural::build_structure(int level) {
+    if (level < 1 || level > kMaxProceduralLevel)
+        throw std::invalid_argument("flake-procedural takes levels 1 to " +
+                                    std::to_string(kMaxProceduralLevel));
+    const FlakeLayout layout(level);
+    procedural::ProceduralScene& s = scene_;
+    s.level = level;
+    s.root_axis = flake_root_axis();
+    const detail::RingAngles& ring = detail::ring_angles();
+    for (std::size_t i = 0; i < procedural::kRingLanes; ++i) {
+        s.ring_sin[i] = ring.sin[i];
+        s.ring_cos[i] = ring.cos[i];
+        s.ring_lift[i] = ring.lift[i];
+    }
+    for (int d = 0; d < level; ++d) {
+        const FlakeDepth& depth = layout.depth(d);
+        // The same float radius and padded bound as skiparray's and flake-wide's tables.
+        const float bound = depth.height > 1 ? padded_float_bound(subtree_extent(depth)) : 0.0f;
+        const auto radius = static_cast<float>(depth.radius);
+        const double parent_radius = d > 0 ? layout.depth(d - 1).radius : 0.0;
+        s.depths[static_cast<std::size_t>(d)] =
+            procedural::ProceduralDepth{.distance = parent_radius + depth.radius,
+                                        .radius = radius,
+                                        .radius_sq = radius * radius,
+                                        .bound_sq = bound * bound,
+                                        .id_step = depth.subtree_size};
+    }
+    return {0, estimate_bytes(level), 0, layout.sphere_count()};
+}
+
+void FlakeProcedural::intersect(std::span<const Ray> rays, std::span<Hit> hits) const {
+    kernels_.intersect(scene_, rays, hits);
+}
+
+void FlakeProcedural::occluded(std::span<const Ray> rays,
+                               std::span<std::uint8_t> blocked) const {
+    kernels_.occluded(scene_, rays, blocked);
+}
+
+std::optional<TraversalCounts> FlakeProcedural::count_traversal(std::span<const Ray> rays,
+                                                                bool any_hit) const {
+    TraversalCounts counts;
+    kernels_.count(scene_, rays, any_hit, counts);
+    return counts;
+}
+
+}  // namespace sphereflake

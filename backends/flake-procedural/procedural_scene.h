@@ -1,0 +1,52 @@
+#pragma once
+// The procedural flake's data, shared by the backend (which fills it) and the walks compiled
+// once per ISA (which only read it). No sphere is stored: a walk places each family it
+// visits from its parent's double centre and axis with the generator's own arithmetic
+// (core/flake_ring.h), so these few hundred bytes are the whole scene.
+
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include <glm/vec3.hpp>
+
+#include "core/backend.h"
+#include "core/flake.h"
+#include "core/flake_ring.h"
+
+namespace sphereflake::procedural {
+
+/// What every sphere of one depth shares (row d: the spheres at depth d).
+struct ProceduralDepth {
+    double distance;   ///< parent radius + own radius in double, as the generator adds them:
+                       ///< how far from its parent's centre a sphere of this depth sits
+    float radius;      ///< sphere radius, rounded to nearest (as the stored layouts have it)
+    float radius_sq;   ///< radius * radius, as the sphere test computes it
+    float bound_sq;    ///< squared padded subtree bound (core/flake_bounds.h); 0 for leaves
+    SphereId id_step;  ///< subtree size: pre-order ids of siblings differ by this
+};
+
+/// Lanes of the ring tables: the 9 children.
+inline constexpr int kRingLanes = 9;
+
+struct ProceduralScene {
+    int level = 0;
+    glm::dvec3 root_axis{0.0};  ///< flake_root_axis(); the root's centre is the origin
+    std::array<ProceduralDepth, kMaxProceduralLevel> depths{};
+    /// The generator's ring tables (detail::ring_angles()), aligned for the lane loads.
+    alignas(64) double ring_sin[kRingLanes], ring_cos[kRingLanes], ring_lift[kRingLanes];
+    int in_flight = 4;  ///< single rays stepped in turn: 1, 2, 4 or 8
+};
+
+/// The walks of one ISA variant.
+struct ProceduralKernels {
+    void (*intersect)(const ProceduralScene&, std::span<const Ray>, std::span<Hit>);
+    void (*occluded)(const ProceduralScene&, std::span<const Ray>, std::span<std::uint8_t>);
+    void (*count)(const ProceduralScene&, std::span<const Ray>, bool any_hit, TraversalCounts&);
+};
+
+ProceduralKernels procedural_kernels_sse2();
+ProceduralKernels procedural_kernels_avx2();
+ProceduralKernels procedural_kernels_avx512();
+
+}  // namespace sphereflake::procedural

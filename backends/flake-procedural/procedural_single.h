@@ -1,0 +1,293 @@
+#pragma once
+// One ray through the procedural flake: each family it visits is placed on the spot, in
+// double, from its parent's centre and axis with the generator's arithmetic; the 9 centres
+// rounded to float then meet the ray in lanes exactly as flake-wide's stored ones do (the 9
+// spheres, the 9 child bounds), and the children met are pushed nearest entry last, so that
+// they pop first. Per-ISA code.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "backends/common/ray_lanes.h"
+#include "backends/common/sphere_lanes.h"
+#include "backends/flake-procedural/procedural_scene.h"
+#include "core/float_ray.h"
+#include "core/sphere_test.h"
+
+namespace sphereflake::procedural::SPHEREFLAKE_ISA_NS {
+
+using namespace sphereflake::SPHEREFLAKE_ISA_NS;
+
+/// Registers of doubles that place children 0-7 (1 with AVX-512, 2 with AVX2, 4 with SSE2);
+/// child 8 is placed on its own, since a register for it alone costs a whole register's
+/// square root and division (measured: the divider bounds this walk).
+inline constexpr int kDoubleChunks = 8 / kDoubleWidth;
+
+/// The 9 children of the node a walk is inside at one depth, placed in double: what each
+/// child needs to place its own children (its centre and axis), structure of arrays.
+struct PlacedFamily {
+    alignas(64) double cx[9], cy[9], cz[9];  ///< the generator's centres
+    double ax[9], ay[9], az[9];  ///< and axes (each child's direction from its parent)
+    SphereId first_id;           ///< child 0's pre-order id; child j's is first + j * step
+};
+
+/// Float registers that hold a family's 9 centres: 1 with AVX-512, 2 with AVX2, 3 with SSE2.
+inline constexpr int kFloatChunks = (9 + kWidth - 1) / kWidth;
+static_assert(kWidth == 2 * kDoubleWidth, "a float register holds two of doubles");
+
+/// The 9 float centres of a placed family, as the stored layouts round them, in the float
+/// registers the lane tests take (lanes past 8 are padding).
+struct FloatFamily {
+    Floats<kWidth> x[kFloatChunks], y[kFloatChunks], z[kFloatChunks];
+};
+
+/// Two halves of rounded doubles as one float register, without a trip through memory (a
+/// store of halves then a load of the whole stalls on store forwarding).
+inline Floats<kWidth> join_halves(HalfFloats lo, HalfFloats hi) {
+#if defined(__AVX512F__)
+    return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14,
+                                   15);
+#elif defined(__AVX__)
+    return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
+#else
+    return __builtin_shufflevector(lo, hi, 0, 1, 2, 3);
+#endif
+}
+
+/// Places the children of the node at `center` with `axis` `distance` from it, in double
+/// lanes with the generator's arithmetic (core/flake_ring.h), and rounds them to float.
+[[gnu::always_inline]] inline void place_family(const ProceduralScene& s,
+                                                const glm::dvec3& center,
+                                                const glm::dvec3& axis, double distance,
+                                                PlacedFamily& placed, FloatFamily& rounded) {
+    const detail::RingFrame frame = detail::ring_frame(axis);
+    HalfFloats fx[2 * kFloatChunks] = {}, fy[2 * kFloatChunks] = {}, fz[2 * kFloatChunks] = {};
+    for (int c = 0; c < kDoubleChunks; ++c) {
+        Doubles x, y, z;
+        detail::child_direction_lanes(
+            axis, frame, chunk<Doubles>(s.ring_lift, c), chunk<Doubles>(s.ring_sin, c),
+            chunk<Doubles>(s.ring_cos, c), [](Doubles v) { return sqrt_lanes(v); }, x, y, z);
+        const Doubles cx = detail::child_center_lanes(center.x, x, distance),
+                      cy = detail::child_center_lanes(center.y, y, distance),
+                      cz = detail::child_center_lanes(center.z, z, distance);
+        put_chunk(placed.cx, c, cx), put_chunk(placed.cy, c, cy), put_chunk(placed.cz, c, cz);
+        put_chunk(placed.ax, c, x), put_chunk(placed.ay, c, y), put_chunk(placed.az, c, z);
+        fx[c] = __builtin_convertvector(cx, HalfFloats);
+        fy[c] = __builtin_convertvector(cy, HalfFloats);
+        fz[c] = __builtin_convertvector(cz, HalfFloats);
+    }
+    double x, y, z;
+    detail::child_direction_lanes(
+        axis, frame, s.ring_lift[8], s.ring_sin[8], s.ring_cos[8],
+        [](double v) { return std::sqrt(v); }, x, y, z);
+    placed.ax[8] = x, placed.ay[8] = y, placed.az[8] = z;
+    placed.cx[8] = detail::child_center_lanes(center.x, x, distance);
+    placed.cy[8] = detail::child_center_lanes(center.y, y, distance);
+    placed.cz[8] = detail::child_center_lanes(center.z, z, distance);
+    fx[kDoubleChunks][0] = static_cast<float>(placed.cx[8]);
+    fy[kDoubleChunks][0] = static_cast<float>(placed.cy[8]);
+    fz[kDoubleChunks][0] = static_cast<float>(placed.cz[8]);
+    for (int c = 0; c < kFloatChunks; ++c) {
+        rounded.x[c] = join_halves(fx[2 * c], fx[2 * c + 1]);
+        rounded.y[c] = join_halves(fy[2 * c], fy[2 * c + 1]);
+        rounded.z[c] = join_halves(fz[2 * c], fz[2 * c + 1]);
+    }
+}
+
+/// A walk's answer for one ray: the sphere, its float t, its float centre and depth.
+struct Found {
+    float t = 0;
+    SphereId id = kNoSphere;
+    glm::vec3 center{0.0f};
+    int depth = 0;
+};
+
+/// A node still to visit: lane `lane` of the family placed at `depth`.
+struct StackEntry {
+    float along;  ///< b of the node's centre: the visiting order (siblings share a radius)
+    float disc;   ///< bound_sq - miss_sq: with `along`, where the ray enters the bound
+    std::int32_t depth;
+    std::int32_t lane;
+};
+
+/// Deep enough for 9 pending children at every depth of the deepest flake.
+inline constexpr int kStackSize = 9 * kMaxProceduralLevel + 1;
+
+/// Pushes `e` into the pending part [base, top) kept sorted farthest first.
+inline void push_sorted(StackEntry* stack, int base, int& top, const StackEntry& e) {
+    int i = top++;
+    while (i > base && stack[i - 1].along < e.along) {
+        stack[i] = stack[i - 1];
+        --i;
+    }
+    stack[i] = e;
+}
+
+/// Accepts a hit when it is nearer, or as near with a lower id (the order backends promise);
+/// t == tfar before any hit is outside the segment.
+inline bool better(float t, SphereId id, float closest, const Found& found) {
+    return t < closest || (t == closest && found.id != kNoSphere && id < found.id);
+}
+
+/// One ray's walk, a family at a time, so that several rays can be kept in flight (as
+/// flake-wide's, wide_single.h: the core overlaps the dependent chains of rays in turn).
+///
+/// Why a family per depth is enough: the stack holds depths in non-decreasing order from
+/// bottom to top (a visit pops the top entry, of depth d, and pushes depth d + 1), so when a
+/// node of depth d is visited no entry of depth d + 1 is pending, and `families[d + 1]`,
+/// which only such entries read, is free to hold the new node's children.
+template <bool AnyHit, bool Count>
+struct SingleWalker {
+    static constexpr int W = kWidth;
+    static constexpr int kChunks = kFloatChunks;
+
+    FloatRay r;
+    SphereId ignore;  ///< the ray's ignored sphere, all 64 bits of it
+    float closest;
+    Found found;
+    int top = 0;
+    StackEntry stack[kStackSize];
+    /// families[d]: the children placed at depth d; families[0] holds the root alone.
+    PlacedFamily families[kMaxProceduralLevel];
+
+    /// Tests the root sphere and bound (scalar, as flake-wide's test_root()); afterwards
+    /// done() tells whether any family is left to visit.
+    void start(const ProceduralScene& s, const FloatRay& ray, SphereId ignore_sphere) {
+        r = ray;
+        ignore = ignore_sphere;
+        found = Found{};
+        top = 0;
+        if (!r.traceable) return;
+        closest = r.tfar;
+        const SphereProjection p = project_center(r.origin, r.direction, glm::vec3(0.0f));
+        if (ignore != 0) {
+            const float t = sphere_hit(p, s.depths[0].radius, r.tnear, closest);
+            if (t < closest) {
+                closest = t;
+                found = Found{t, 0, glm::vec3(0.0f), 0};
+                if constexpr (AnyHit) return;
+            }
+        }
+        if (s.level == 1 || !segment_meets_ball(p, s.depths[0].bound_sq, r.tnear, closest))
+            return;
+        PlacedFamily& root = families[0];
+        root.cx[0] = root.cy[0] = root.cz[0] = 0.0;
+        root.ax[0] = s.root_axis.x, root.ay[0] = s.root_axis.y, root.az[0] = s.root_axis.z;
+        root.first_id = 0;
+        stack[top++] = StackEntry{r.tnear, INFINITY, 0, 0};
+    }
+
+    bool done() const { return top == 0; }
+
+    /// Pops one pending node, places its children and tests them.
+    [[gnu::always_inline]] inline void step(const ProceduralScene& s, TraversalCounts* counts) {
+        const StackEntry e = stack[--top];
+        // Entered beyond the closest hit: b - sqrt(disc) > closest, without the root. As near
+        // as the hit is kept: a lower id may still tie.
+        const float to_far = e.along - closest;
+        if (to_far > 0 && to_far * to_far > e.disc) return;
+
+        // Place the children in double, as the generator does, and round them to float.
+        const PlacedFamily& from = families[e.depth];
+        const auto j0 = static_cast<std::size_t>(e.lane);
+        const int depth = e.depth + 1;  // the children's
+        const ProceduralDepth& child = s.depths[static_cast<std::size_t>(depth)];
+        PlacedFamily& placed = families[depth];
+        placed.first_id =
+            from.first_id + j0 * s.depths[static_cast<std::size_t>(e.depth)].id_step + 1;
+        FloatFamily f;
+        place_family(s, glm::dvec3(from.cx[j0], from.cy[j0], from.cz[j0]),
+                     glm::dvec3(from.ax[j0], from.ay[j0], from.az[j0]), child.distance, placed,
+                     f);
+        const bool inner = depth + 1 < s.level;
+        if constexpr (Count) {
+            ++counts->nodes;
+            counts->sphere_tests += 9;
+            if (inner) counts->bound_tests += 9;
+        }
+        const Floats<W> ox = splat<W>(r.origin.x), oy = splat<W>(r.origin.y),
+                        oz = splat<W>(r.origin.z), dx = splat<W>(r.direction.x),
+                        dy = splat<W>(r.direction.y), dz = splat<W>(r.direction.z),
+                        tnear = splat<W>(r.tnear);
+        const Floats<W> radius_sq = splat<W>(child.radius_sq);
+        LaneProjection<W> proj[kChunks];
+        for (int c = 0; c < kChunks; ++c) {
+            const int lanes = std::min(W, 9 - c * W);
+            proj[c] = project_lanes<W>(ox, oy, oz, dx, dy, dz, f.x[c], f.y[c], f.z[c]);
+            const unsigned valid = (1u << lanes) - 1;
+            unsigned candidates =
+                cmp_bits<Cmp::kGe, W>(radius_sq - proj[c].miss_sq, splat<W>(0.0f)) & valid;
+            if (!candidates) continue;
+            const Floats<W> t = sphere_t_lanes<W>(proj[c], radius_sq, tnear);
+            candidates &=
+                cmp_bits<Cmp::kGt, W>(t, tnear) & cmp_bits<Cmp::kLe, W>(t, splat<W>(closest));
+            while (candidates) {
+                const int l = __builtin_ctz(candidates);
+                candidates &= candidates - 1;
+                const int j = c * W + l;
+                const SphereId id = placed.first_id + SphereId(j) * child.id_step;
+                if (id == ignore || !better(t[l], id, closest, found)) continue;
+                closest = t[l];
+                found = Found{t[l], id, glm::vec3(f.x[c][l], f.y[c][l], f.z[c][l]), depth};
+                if constexpr (AnyHit) {
+                    top = 0;
+                    return;
+                }
+            }
+        }
+        if (!inner) return;
+        const Floats<W> bound_sq = splat<W>(child.bound_sq);
+        const int base = top;
+        for (int c = 0; c < kChunks; ++c) {
+            const int lanes = std::min(W, 9 - c * W);
+            const unsigned valid = (1u << lanes) - 1;
+            const Floats<W> disc = bound_sq - proj[c].miss_sq;
+            unsigned meets =
+                segment_meets_ball_bits<W>(proj[c], disc, tnear, splat<W>(closest)) & valid;
+            while (meets) {
+                const int l = __builtin_ctz(meets);
+                meets &= meets - 1;
+                push_sorted(stack, base, top,
+                            StackEntry{proj[c].along[l], disc[l], depth, c * W + l});
+            }
+        }
+    }
+};
+
+/// Rays 0 to n - 1, kInFlight at a time stepped in turn; calls done(k, found) as each one
+/// finishes. ignore[k] is ray k's ignored sphere.
+template <bool AnyHit, bool Count, int kInFlight, typename Done>
+void walk_interleaved(const ProceduralScene& s, const FloatRay* rays, const SphereId* ignore,
+                      int n, TraversalCounts* counts, Done&& done) {
+    SingleWalker<AnyHit, Count> w[kInFlight];
+    int ray_of[kInFlight];
+    int next = 0, running = 0;
+    // Gives walker i the next ray that touches a family; rays that touch none finish at once.
+    const auto refill = [&](int i) {
+        ray_of[i] = -1;
+        while (next < n) {
+            w[i].start(s, rays[next], ignore[next]);
+            if (!w[i].done()) {
+                ray_of[i] = next++;
+                ++running;
+                return;
+            }
+            done(next, w[i].found);
+            ++next;
+        }
+    };
+    for (int i = 0; i < kInFlight; ++i) refill(i);
+    while (running > 0) {
+        for (int i = 0; i < kInFlight; ++i) {
+            if (ray_of[i] < 0) continue;
+            w[i].step(s, counts);
+            if (!w[i].done()) continue;
+            done(ray_of[i], w[i].found);
+            --running;
+            refill(i);
+        }
+    }
+}
+
+}  // namespace sphereflake::procedural::SPHEREFLAKE_ISA_NS

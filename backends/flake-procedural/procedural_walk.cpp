@@ -1,0 +1,100 @@
+// The procedural flake's walks for one ISA: compiled once per variant (isa_variants.cmake)
+// with SPHEREFLAKE_ISA_NS and SPHEREFLAKE_KERNELS naming it.
+
+#include <algorithm>
+
+#include "backends/common/ray_lanes.h"
+#include "backends/flake-procedural/procedural_single.h"
+#include "core/flake_bounds.h"
+
+namespace sphereflake::procedural {
+namespace SPHEREFLAKE_ISA_NS {
+namespace {
+
+constexpr int W = kWidth;
+
+/// Converts `rays` group by group (W at a time, in lanes), walks each ray of a group, and
+/// calls result(k0, ray lanes, float ray lanes, found) once per group.
+template <bool AnyHit, bool Count, typename Result>
+void trace_groups(const ProceduralScene& s, std::span<const Ray> rays, Result&& result,
+                  TraversalCounts* counts) {
+    for (std::size_t k0 = 0; k0 < rays.size(); k0 += W) {
+        const int n = static_cast<int>(std::min<std::size_t>(W, rays.size() - k0));
+        UInts<W> ignore32;  // the stored layouts' narrowed ids: this walk reads all 64 bits
+        const RayLanes<W> lanes = load_rays<W>(rays.data() + k0, n, ignore32);
+        const FloatRayLanes<W> frays = to_float_rays<W>(lanes, ignore32, n, kFlakeSceneBall);
+        FloatRay single[W];
+        SphereId ignore[W];
+        for (int l = 0; l < n; ++l) {
+            single[l] = frays.ray(l);
+            ignore[l] = rays[k0 + l].ignore_sphere;
+        }
+        FoundLanes<W, SphereId> found;
+        const auto done = [&](int l, const Found& f) {
+            found.t[l] = f.t;
+            found.id[l] = f.id;
+            if constexpr (!AnyHit && !Count) {
+                if (f.id == kNoSphere) return;
+                found.cx[l] = f.center.x, found.cy[l] = f.center.y, found.cz[l] = f.center.z;
+                found.radius[l] = s.depths[static_cast<std::size_t>(f.depth)].radius;
+            }
+        };
+        switch (s.in_flight) {
+            case 1:
+                walk_interleaved<AnyHit, Count, 1>(s, single, ignore, n, counts, done);
+                break;
+            case 2:
+                walk_interleaved<AnyHit, Count, 2>(s, single, ignore, n, counts, done);
+                break;
+            case 8:
+                walk_interleaved<AnyHit, Count, 8>(s, single, ignore, n, counts, done);
+                break;
+            default:
+                walk_interleaved<AnyHit, Count, 4>(s, single, ignore, n, counts, done);
+                break;
+        }
+        result(k0, lanes, frays, found);
+    }
+}
+
+void intersect(const ProceduralScene& s, std::span<const Ray> rays, std::span<Hit> hits) {
+    trace_groups<false, false>(
+        s, rays,
+        [&](std::size_t k0, const RayLanes<W>& lanes, const FloatRayLanes<W>& frays,
+            const FoundLanes<W, SphereId>& found) {
+            write_double_hits<W>(lanes, frays, found, hits.data() + k0);
+        },
+        nullptr);
+}
+
+void occluded(const ProceduralScene& s, std::span<const Ray> rays,
+              std::span<std::uint8_t> blocked) {
+    trace_groups<true, false>(
+        s, rays,
+        [&](std::size_t k0, const RayLanes<W>&, const FloatRayLanes<W>& frays,
+            const FoundLanes<W, SphereId>& found) {
+            for (int l = 0; l < frays.n; ++l) blocked[k0 + l] = found.id[l] != kNoSphere;
+        },
+        nullptr);
+}
+
+void count(const ProceduralScene& s, std::span<const Ray> rays, bool any_hit,
+           TraversalCounts& c) {
+    c.rays += rays.size();
+    const auto ignore = [](std::size_t, const RayLanes<W>&, const FloatRayLanes<W>&,
+                           const FoundLanes<W, SphereId>&) {};
+    if (any_hit)
+        trace_groups<true, true>(s, rays, ignore, &c);
+    else
+        trace_groups<false, true>(s, rays, ignore, &c);
+}
+
+}  // namespace
+}  // namespace SPHEREFLAKE_ISA_NS
+
+ProceduralKernels SPHEREFLAKE_KERNELS() {
+    return {&SPHEREFLAKE_ISA_NS::intersect, &SPHEREFLAKE_ISA_NS::occluded,
+            &SPHEREFLAKE_ISA_NS::count};
+}
+
+}  // namespace sphereflake::procedural
