@@ -30,13 +30,20 @@ FlakeProcedural::FlakeProcedural(const std::string& options) : isa_(best_isa()) 
         rest = comma == std::string_view::npos ? "" : rest.substr(comma + 1);
         if (word.rfind("isa=", 0) == 0) {
             isa_ = parse_isa(word.substr(4));
+        } else if (word == "walk=auto") {
+            scene_.rule = procedural::WalkRule::kAuto;
+        } else if (word == "walk=single") {
+            scene_.rule = procedural::WalkRule::kSingle;
+        } else if (word == "walk=packet") {
+            scene_.rule = procedural::WalkRule::kPacket;
         } else if (word == "flight=1" || word == "flight=2" || word == "flight=4" ||
                    word == "flight=8") {
             scene_.in_flight = word.back() - '0';
         } else {
-            throw std::invalid_argument("flake-procedural: unknown option '" +
-                                        std::string(word) +
-                                        "'; allowed: isa=sse2|avx2|avx512, flight=1|2|4|8");
+            throw std::invalid_argument(
+                "flake-procedural: unknown option '" + std::string(word) +
+                "'; allowed: isa=sse2|avx2|avx512, walk=auto|single|packet, "
+                "flight=1|2|4|8");
         }
     }
     kernels_ = kernels_for(isa_);

@@ -19,7 +19,8 @@ namespace sphereflake {
 
 class FlakeProcedural final : public Backend {
   public:
-    /// `options`: "isa=sse2|avx2|avx512" and "flight=1|2|4|8", comma separated.
+    /// `options`: "isa=sse2|avx2|avx512", "walk=auto|single|packet" and "flight=1|2|4|8",
+    /// comma separated.
     explicit FlakeProcedural(const std::string& options = "");
     /// The scene's tables: the same few hundred bytes at every level.
     static std::uint64_t estimate_bytes(int level);

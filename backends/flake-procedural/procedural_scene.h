@@ -26,6 +26,10 @@ struct ProceduralDepth {
     SphereId id_step;  ///< subtree size: pre-order ids of siblings differ by this
 };
 
+/// How a batch is walked: one ray at a time, packets of rays, or chosen per group of rays
+/// (packets for coherent groups, backends/common/ray_coherence.h).
+enum class WalkRule { kAuto, kSingle, kPacket };
+
 /// Lanes of the ring tables: the 9 children.
 inline constexpr int kRingLanes = 9;
 
@@ -35,6 +39,7 @@ struct ProceduralScene {
     std::array<ProceduralDepth, kMaxProceduralLevel> depths{};
     /// The generator's ring tables (detail::ring_angles()), aligned for the lane loads.
     alignas(64) double ring_sin[kRingLanes], ring_cos[kRingLanes], ring_lift[kRingLanes];
+    WalkRule rule = WalkRule::kAuto;
     int in_flight = 4;  ///< single rays stepped in turn: 1, 2, 4 or 8
 };
 

@@ -3,8 +3,9 @@
 
 #include <algorithm>
 
+#include "backends/common/ray_coherence.h"
 #include "backends/common/ray_lanes.h"
-#include "backends/flake-procedural/procedural_single.h"
+#include "backends/flake-procedural/procedural_packet.h"
 #include "core/flake_bounds.h"
 
 namespace sphereflake::procedural {
@@ -13,8 +14,9 @@ namespace {
 
 constexpr int W = kWidth;
 
-/// Converts `rays` group by group (W at a time, in lanes), walks each ray of a group, and
-/// calls result(k0, ray lanes, float ray lanes, found) once per group.
+/// Converts `rays` group by group (one packet's worth, in lanes), walks each group as a
+/// packet or ray by ray as the scene's rule says, and calls result(k0, ray lanes, float ray
+/// lanes, found) once per group.
 template <bool AnyHit, bool Count, typename Result>
 void trace_groups(const ProceduralScene& s, std::span<const Ray> rays, Result&& result,
                   TraversalCounts* counts) {
@@ -23,13 +25,28 @@ void trace_groups(const ProceduralScene& s, std::span<const Ray> rays, Result&& 
         UInts<W> ignore32;  // the stored layouts' narrowed ids: this walk reads all 64 bits
         const RayLanes<W> lanes = load_rays<W>(rays.data() + k0, n, ignore32);
         const FloatRayLanes<W> frays = to_float_rays<W>(lanes, ignore32, n, kFlakeSceneBall);
-        FloatRay single[W];
         SphereId ignore[W];
-        for (int l = 0; l < n; ++l) {
-            single[l] = frays.ray(l);
-            ignore[l] = rays[k0 + l].ignore_sphere;
-        }
+        for (int l = 0; l < n; ++l) ignore[l] = rays[k0 + l].ignore_sphere;
         FoundLanes<W, SphereId> found;
+        const bool packet = s.rule == WalkRule::kPacket ||
+                            (s.rule == WalkRule::kAuto && n > 1 && coherent<W>(frays));
+        if (packet) {
+            const PacketFound<W> f = walk_packet<AnyHit, Count>(s, frays, ignore, counts);
+            for (int l = 0; l < n; ++l) {
+                found.t[l] = f.t[l];
+                found.id[l] = f.id[l];
+                if constexpr (!AnyHit && !Count) {
+                    if (f.id[l] == kNoSphere) continue;
+                    found.cx[l] = f.center[l].x, found.cy[l] = f.center[l].y;
+                    found.cz[l] = f.center[l].z;
+                    found.radius[l] = s.depths[static_cast<std::size_t>(f.depth[l])].radius;
+                }
+            }
+            result(k0, lanes, frays, found);
+            continue;
+        }
+        FloatRay single[W];
+        for (int l = 0; l < n; ++l) single[l] = frays.ray(l);
         const auto done = [&](int l, const Found& f) {
             found.t[l] = f.t;
             found.id[l] = f.id;

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "backends/flake-wide/wide_coherence.h"
+#include "backends/common/ray_coherence.h"
 #include "backends/flake-wide/wide_packet.h"
 #include "core/flake_bounds.h"
 

@@ -3,14 +3,12 @@
 // degrees of the first ray's, every origin within 4 (the flake's scale) of its origin.
 // Measured (docs/layouts.md): primary and shadow rays of a 16 x 16 tile pass it and run
 // 1.5-2.5x faster as packets; random rays fail it and run 1.4-1.6x faster one at a time.
-// An origin limit of 0.5 sent some shadow groups to the single walk, for nothing. Per-ISA
-// code.
+// An origin limit of 0.5 sent some shadow groups to the single walk, for nothing. Shared by
+// flake-wide and flake-procedural. Per-ISA code.
 
 #include "backends/common/ray_lanes.h"
 
-namespace sphereflake::wide::SPHEREFLAKE_ISA_NS {
-
-using namespace sphereflake::SPHEREFLAKE_ISA_NS;
+namespace sphereflake::SPHEREFLAKE_ISA_NS {
 
 /// cos of the widest angle between a group's directions that still walks as a packet.
 inline constexpr float kPacketMinCos = 0.99f;
@@ -23,16 +21,15 @@ inline constexpr float kPacketMaxOriginDistance = 4.0f;
 template <int W>
 inline bool coherent(const FloatRayLanes<W>& r) {
     if (!(r.traceable & 1u)) return false;
-    const Floats<W> cos = r.dx * splat<W>(r.dx[0]) + r.dy * splat<W>(r.dy[0]) +
-                          r.dz * splat<W>(r.dz[0]);
+    const Floats<W> cos =
+        r.dx * splat<W>(r.dx[0]) + r.dy * splat<W>(r.dy[0]) + r.dz * splat<W>(r.dz[0]);
     const Floats<W> ax = r.ox - splat<W>(r.ox[0]), ay = r.oy - splat<W>(r.oy[0]),
                     az = r.oz - splat<W>(r.oz[0]);
     const Floats<W> apart_sq = ax * ax + ay * ay + az * az;
-    const unsigned apart =
-        cmp_bits<Cmp::kLt, W>(cos, splat<W>(kPacketMinCos)) |
-        cmp_bits<Cmp::kGt, W>(apart_sq,
-                              splat<W>(kPacketMaxOriginDistance * kPacketMaxOriginDistance));
+    const unsigned apart = cmp_bits<Cmp::kLt, W>(cos, splat<W>(kPacketMinCos)) |
+                           cmp_bits<Cmp::kGt, W>(apart_sq, splat<W>(kPacketMaxOriginDistance *
+                                                                    kPacketMaxOriginDistance));
     return (apart & r.traceable) == 0;
 }
 
-}  // namespace sphereflake::wide::SPHEREFLAKE_ISA_NS
+}  // namespace sphereflake::SPHEREFLAKE_ISA_NS
