@@ -18,7 +18,9 @@ add_executable(sphereflake_test
     cost_map_test.cpp
     diff_gate_test.cpp
     embree_test.cpp
+    flake_procedural_test.cpp
     flake_wide_test.cpp
+    float_separation_test.cpp
     generator_test.cpp
     heatmap_cli_test.cpp
     image_io_test.cpp

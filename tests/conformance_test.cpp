@@ -102,6 +102,10 @@ std::vector<ConformanceCase> conformance_cases() {
     // flake-wide's walks at every ISA this machine runs (the default spec covers the widest).
     for (const std::string& spec : test::flake_wide_specs())
         for (int level = 1; level <= 5; ++level) cases.push_back({spec, level});
+    // flake-procedural's walks at every ISA this machine runs (the registry entry covers
+    // levels 1-5 with the widest; level 4 has three depths of placed families, and keeps the
+    // oracle's time down). walk=packet sees incoherent rays only here.
+    for (const std::string& spec : test::flake_procedural_specs()) cases.push_back({spec, 4});
     // The bvh layouts' extremes of leaf size: one sphere a leaf, and sixteen.
     for (const char* spec : {"bvh2:leaf=1", "bvh4:leaf=16,cost=8", "bvh8:leaf=16,cost=4"})
         cases.push_back({spec, 5});

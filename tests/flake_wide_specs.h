@@ -1,6 +1,7 @@
 #pragma once
-// flake-wide and skiparray specs that force each ISA this machine runs (and each walk), so the
-// exactness tests cover every variant built into the binary, not only the one dispatch picks.
+// flake-wide, flake-procedural and skiparray specs that force each ISA this machine runs (and
+// each walk), so the exactness tests cover every variant built into the binary, not only the
+// one dispatch picks.
 
 #include <string>
 #include <vector>
@@ -15,6 +16,18 @@ inline std::vector<std::string> flake_wide_specs() {
         if (!cpu_supports(isa)) continue;
         for (const char* walk : {"single", "packet"})
             specs.push_back("flake-wide:isa=" + std::string(isa_name(isa)) + ",walk=" + walk);
+    }
+    return specs;
+}
+
+/// flake-procedural specs forcing each ISA this machine runs, with each walk.
+inline std::vector<std::string> flake_procedural_specs() {
+    std::vector<std::string> specs;
+    for (Isa isa : {Isa::kSse2, Isa::kAvx2, Isa::kAvx512}) {
+        if (!cpu_supports(isa)) continue;
+        for (const char* walk : {"single", "packet"})
+            specs.push_back("flake-procedural:isa=" + std::string(isa_name(isa)) +
+                            ",walk=" + walk);
     }
     return specs;
 }
