@@ -64,11 +64,13 @@ TEST(Bvh, IsaIsChosenAndReported) {
     EXPECT_EQ(create_backend("bvh4:leaf=2,isa=sse2,cost=2")->isa(), "sse2");
     EXPECT_NE(check_backend_spec("bvh8:isa=neon").find("allowed: sse2, avx2, avx512"),
               std::string::npos);
-    for (Isa isa : {Isa::kAvx2, Isa::kAvx512})
-        if (!cpu_supports(isa))
+    for (Isa isa : {Isa::kAvx2, Isa::kAvx512}) {
+        if (!cpu_supports(isa)) {
             EXPECT_NE(check_backend_spec("bvh8:isa=" + std::string(isa_name(isa)))
                           .find("this CPU lacks it"),
                       std::string::npos);
+        }
+    }
 }
 
 // Leaf sizes and SAH costs change the tree, never the answer.

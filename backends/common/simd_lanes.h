@@ -80,9 +80,9 @@ inline Floats<W> gather(const float* base, Ints<W> index) {
 #endif
 #if defined(__AVX2__)
     if constexpr (W == 8)
-        return reinterpret_cast<Floats<W>>(_mm256_mask_i32gather_ps(
-            _mm256_setzero_ps(), base, __m256i(index),
-            _mm256_castsi256_ps(_mm256_set1_epi32(-1)), 4));
+        return reinterpret_cast<Floats<W>>(
+            _mm256_mask_i32gather_ps(_mm256_setzero_ps(), base, __m256i(index),
+                                     _mm256_castsi256_ps(_mm256_set1_epi32(-1)), 4));
 #endif
     Floats<W> v;
     for (int l = 0; l < W; ++l) v[l] = base[index[l]];

@@ -88,7 +88,8 @@ void visit_second(const WideScene& s, const FloatRayLanes<W>& r, Floats<W> tnear
         candidates &= cmp_bits<Cmp::kGt, W>(t, tnear) & cmp_bits<Cmp::kLe, W>(t, closest);
         for (; candidates; candidates &= candidates - 1) {
             const int l = __builtin_ctz(candidates);
-            const std::uint32_t id = node[l] + 1 + static_cast<std::uint32_t>(k) * depth.id_step;
+            const std::uint32_t id =
+                node[l] + 1 + static_cast<std::uint32_t>(k) * depth.id_step;
             if (id == ignore[l] || !better(t[l], id, closest[l], g.found[l])) continue;
             closest[l] = t[l];
             g.found[l] = Found{t[l], id, static_cast<std::uint32_t>(family[l]), k, 2};
@@ -139,8 +140,8 @@ GroupStart<W> start_group(const WideScene& s, const FloatRayLanes<W>& r,
     unsigned visiting = 0;
     if (s.level > 1) {
         const LaneSpan<W> span = ball_span_lanes<W>(root, splat<W>(s.depths[0].bound_sq));
-        visiting = mask_bits<W>(traced & (span.entry < closest) & (span.exit > tnear)) &
-                   ~finished;
+        visiting =
+            mask_bits<W>(traced & (span.entry < closest) & (span.exit > tnear)) & ~finished;
     }
     finished |= ~visiting;
 
@@ -179,7 +180,8 @@ GroupStart<W> start_group(const WideScene& s, const FloatRayLanes<W>& r,
             unsigned any = 0;
             for (int j = 0; j < 9; ++j) {
                 const Floats<W> disc = bound_sq - proj[j].miss_sq;
-                g.meets[j] = segment_meets_ball_bits<W>(proj[j], disc, tnear, closest) & visiting;
+                g.meets[j] =
+                    segment_meets_ball_bits<W>(proj[j], disc, tnear, closest) & visiting;
                 any |= g.meets[j];
                 store<W>(g.along[j], proj[j].along);
                 store<W>(g.disc[j], disc);

@@ -1,0 +1,122 @@
+// The procedural flake's walks for one ISA: compiled once per variant (isa_variants.cmake)
+// with SPHEREFLAKE_ISA_NS and SPHEREFLAKE_KERNELS naming it.
+
+#include <algorithm>
+
+#include "backends/common/ray_coherence.h"
+#include "backends/common/ray_lanes.h"
+#include "backends/flake-procedural/procedural_packet.h"
+#include "core/flake_bounds.h"
+
+namespace sphereflake::procedural {
+namespace SPHEREFLAKE_ISA_NS {
+namespace {
+
+constexpr int W = kWidth;
+
+/// Converts `rays` group by group (one packet's worth, in lanes), walks each group as a
+/// packet or ray by ray as the scene's rule says, and calls result(k0, ray lanes, float ray
+/// lanes, found) once per group.
+template <bool AnyHit, bool Count, typename Result>
+void trace_groups(const ProceduralScene& s, std::span<const Ray> rays, Result&& result,
+                  TraversalCounts* counts) {
+    for (std::size_t k0 = 0; k0 < rays.size(); k0 += W) {
+        const int n = static_cast<int>(std::min<std::size_t>(W, rays.size() - k0));
+        UInts<W> ignore32;  // the stored layouts' narrowed ids: this walk reads all 64 bits
+        const RayLanes<W> lanes = load_rays<W>(rays.data() + k0, n, ignore32);
+        const FloatRayLanes<W> frays = to_float_rays<W>(lanes, ignore32, n, kFlakeSceneBall);
+        SphereId ignore[W];
+        for (int l = 0; l < n; ++l) ignore[l] = rays[k0 + l].ignore_sphere;
+        FoundLanes<W, SphereId> found;
+        const bool packet = s.rule == WalkRule::kPacket ||
+                            (s.rule == WalkRule::kAuto && n > 1 && coherent<W>(frays));
+        if (packet) {
+            const PacketFound<W> f = walk_packet<AnyHit, Count>(s, frays, ignore, counts);
+            for (int l = 0; l < n; ++l) {
+                found.t[l] = f.t[l];
+                found.id[l] = f.id[l];
+                if constexpr (!AnyHit && !Count) {
+                    if (f.id[l] == kNoSphere) continue;
+                    found.cx[l] = f.center[l].x, found.cy[l] = f.center[l].y;
+                    found.cz[l] = f.center[l].z;
+                    const ProceduralDepth& depth =
+                        s.depths[static_cast<std::size_t>(f.depth[l])];
+                    found.radius[l] = depth.radius;
+                    found.inverse_radius[l] = depth.inverse_radius;
+                }
+            }
+            result(k0, lanes, frays, found);
+            continue;
+        }
+        FloatRay single[W];
+        for (int l = 0; l < n; ++l) single[l] = frays.ray(l);
+        const auto done = [&](int l, const Found& f) {
+            found.t[l] = f.t;
+            found.id[l] = f.id;
+            if constexpr (!AnyHit && !Count) {
+                if (f.id == kNoSphere) return;
+                found.cx[l] = f.center.x, found.cy[l] = f.center.y, found.cz[l] = f.center.z;
+                const ProceduralDepth& depth = s.depths[static_cast<std::size_t>(f.depth)];
+                found.radius[l] = depth.radius;
+                found.inverse_radius[l] = depth.inverse_radius;
+            }
+        };
+        switch (s.in_flight) {
+            case 1:
+                walk_interleaved<AnyHit, Count, 1>(s, single, ignore, n, counts, done);
+                break;
+            case 2:
+                walk_interleaved<AnyHit, Count, 2>(s, single, ignore, n, counts, done);
+                break;
+            case 8:
+                walk_interleaved<AnyHit, Count, 8>(s, single, ignore, n, counts, done);
+                break;
+            default:
+                walk_interleaved<AnyHit, Count, 4>(s, single, ignore, n, counts, done);
+                break;
+        }
+        result(k0, lanes, frays, found);
+    }
+}
+
+void intersect(const ProceduralScene& s, std::span<const Ray> rays, std::span<Hit> hits) {
+    trace_groups<false, false>(
+        s, rays,
+        [&](std::size_t k0, const RayLanes<W>& lanes, const FloatRayLanes<W>& frays,
+            const FoundLanes<W, SphereId>& found) {
+            write_double_hits<W>(lanes, frays, found, hits.data() + k0);
+        },
+        nullptr);
+}
+
+void occluded(const ProceduralScene& s, std::span<const Ray> rays,
+              std::span<std::uint8_t> blocked) {
+    trace_groups<true, false>(
+        s, rays,
+        [&](std::size_t k0, const RayLanes<W>&, const FloatRayLanes<W>& frays,
+            const FoundLanes<W, SphereId>& found) {
+            for (int l = 0; l < frays.n; ++l) blocked[k0 + l] = found.id[l] != kNoSphere;
+        },
+        nullptr);
+}
+
+void count(const ProceduralScene& s, std::span<const Ray> rays, bool any_hit,
+           TraversalCounts& c) {
+    c.rays += rays.size();
+    const auto ignore = [](std::size_t, const RayLanes<W>&, const FloatRayLanes<W>&,
+                           const FoundLanes<W, SphereId>&) {};
+    if (any_hit)
+        trace_groups<true, true>(s, rays, ignore, &c);
+    else
+        trace_groups<false, true>(s, rays, ignore, &c);
+}
+
+}  // namespace
+}  // namespace SPHEREFLAKE_ISA_NS
+
+ProceduralKernels SPHEREFLAKE_KERNELS() {
+    return {&SPHEREFLAKE_ISA_NS::intersect, &SPHEREFLAKE_ISA_NS::occluded,
+            &SPHEREFLAKE_ISA_NS::count};
+}
+
+}  // namespace sphereflake::procedural
