@@ -3,7 +3,7 @@ add_library(sphereflake_skiparray_2005 STATIC skiparray-2005/skiparray_2005.cpp)
 add_library(sphereflake_bruteforce STATIC bruteforce/bruteforce.cpp)
 # What the SIMD layouts share: ISA choice, lanes, the lane-wise sphere test.
 include(common/isa_variants.cmake)
-add_library(sphereflake_simd_common STATIC common/isa.cpp)
+add_library(sphereflake_simd_common STATIC common/isa.cpp common/walk_options.cpp)
 
 add_library(sphereflake_skiparray STATIC skiparray/skiparray.cpp)
 sphereflake_isa_variants(sphereflake_skiparray skip_kernels skiparray/skip_walk.cpp)

@@ -1,7 +1,6 @@
 #include "backends/flake-procedural/flake_procedural.h"
 
 #include <stdexcept>
-#include <string_view>
 
 #include "core/flake_bounds.h"
 
@@ -22,30 +21,11 @@ procedural::ProceduralKernels kernels_for(Isa isa) {
 
 }  // namespace
 
-FlakeProcedural::FlakeProcedural(const std::string& options) : isa_(best_isa()) {
-    std::string_view rest = options;
-    while (!rest.empty()) {
-        const auto comma = rest.find(',');
-        const std::string_view word = rest.substr(0, comma);
-        rest = comma == std::string_view::npos ? "" : rest.substr(comma + 1);
-        if (word.rfind("isa=", 0) == 0) {
-            isa_ = parse_isa(word.substr(4));
-        } else if (word == "walk=auto") {
-            scene_.rule = procedural::WalkRule::kAuto;
-        } else if (word == "walk=single") {
-            scene_.rule = procedural::WalkRule::kSingle;
-        } else if (word == "walk=packet") {
-            scene_.rule = procedural::WalkRule::kPacket;
-        } else if (word == "flight=1" || word == "flight=2" || word == "flight=4" ||
-                   word == "flight=8") {
-            scene_.in_flight = word.back() - '0';
-        } else {
-            throw std::invalid_argument(
-                "flake-procedural: unknown option '" + std::string(word) +
-                "'; allowed: isa=sse2|avx2|avx512, walk=auto|single|packet, "
-                "flight=1|2|4|8");
-        }
-    }
+FlakeProcedural::FlakeProcedural(const std::string& options) {
+    const WalkOptions parsed = parse_walk_options("flake-procedural", options);
+    isa_ = parsed.isa;
+    scene_.rule = parsed.rule;
+    scene_.in_flight = parsed.in_flight;
     kernels_ = kernels_for(isa_);
 }
 

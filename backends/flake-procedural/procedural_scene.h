@@ -10,6 +10,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "backends/common/walk_options.h"
+
 #include "core/backend.h"
 #include "core/flake.h"
 #include "core/flake_ring.h"
@@ -27,10 +29,6 @@ struct ProceduralDepth {
     double inverse_radius;  ///< 1.0 / double(radius), as to_double_hit() computes it
 };
 
-/// How a batch is walked: one ray at a time, packets of rays, or chosen per group of rays
-/// (packets for coherent groups, backends/common/ray_coherence.h).
-enum class WalkRule { kAuto, kSingle, kPacket };
-
 /// Lanes of the ring tables: the 9 children.
 inline constexpr int kRingLanes = 9;
 
@@ -41,7 +39,7 @@ struct ProceduralScene {
     /// The generator's ring tables (detail::ring_angles()), aligned for the lane loads.
     alignas(64) double ring_sin[kRingLanes], ring_cos[kRingLanes], ring_lift[kRingLanes];
     WalkRule rule = WalkRule::kAuto;
-    int in_flight = 4;  ///< single rays stepped in turn: 1, 2, 4 or 8
+    int in_flight = 4;  ///< single rays stepped in turn: 1, 2, 4 or 8 (WalkOptions)
 };
 
 /// The walks of one ISA variant.

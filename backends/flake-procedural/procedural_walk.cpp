@@ -61,20 +61,10 @@ void trace_groups(const ProceduralScene& s, std::span<const Ray> rays, Result&& 
                 found.inverse_radius[l] = depth.inverse_radius;
             }
         };
-        switch (s.in_flight) {
-            case 1:
-                walk_interleaved<AnyHit, Count, 1>(s, single, ignore, n, counts, done);
-                break;
-            case 2:
-                walk_interleaved<AnyHit, Count, 2>(s, single, ignore, n, counts, done);
-                break;
-            case 8:
-                walk_interleaved<AnyHit, Count, 8>(s, single, ignore, n, counts, done);
-                break;
-            default:
-                walk_interleaved<AnyHit, Count, 4>(s, single, ignore, n, counts, done);
-                break;
-        }
+        with_in_flight(s.in_flight, [&](auto flight) {
+            walk_interleaved<AnyHit, Count, decltype(flight)::value>(s, single, ignore, n,
+                                                                     counts, done);
+        });
         result(k0, lanes, frays, found);
     }
 }

@@ -1,8 +1,5 @@
 #include "backends/flake-wide/flake_wide.h"
 
-#include <stdexcept>
-#include <string_view>
-
 #include "core/flake_bounds.h"
 
 namespace sphereflake {
@@ -26,29 +23,11 @@ wide::WideKernels kernels_for(Isa isa) {
 
 }  // namespace
 
-FlakeWide::FlakeWide(const std::string& options) : isa_(best_isa()) {
-    std::string_view rest = options;
-    while (!rest.empty()) {
-        const auto comma = rest.find(',');
-        const std::string_view word = rest.substr(0, comma);
-        rest = comma == std::string_view::npos ? "" : rest.substr(comma + 1);
-        if (word.rfind("isa=", 0) == 0) {
-            isa_ = parse_isa(word.substr(4));
-        } else if (word == "walk=auto") {
-            scene_.rule = wide::WalkRule::kAuto;
-        } else if (word == "walk=single") {
-            scene_.rule = wide::WalkRule::kSingle;
-        } else if (word == "walk=packet") {
-            scene_.rule = wide::WalkRule::kPacket;
-        } else if (word == "flight=1" || word == "flight=2" || word == "flight=4" ||
-                   word == "flight=8") {
-            scene_.in_flight = word.back() - '0';
-        } else {
-            throw std::invalid_argument("flake-wide: unknown option '" + std::string(word) +
-                                        "'; allowed: isa=sse2|avx2|avx512, "
-                                        "walk=auto|single|packet, flight=1|2|4|8");
-        }
-    }
+FlakeWide::FlakeWide(const std::string& options) {
+    const WalkOptions parsed = parse_walk_options("flake-wide", options);
+    isa_ = parsed.isa;
+    scene_.rule = parsed.rule;
+    scene_.in_flight = parsed.in_flight;
     kernels_ = kernels_for(isa_);
 }
 

@@ -8,6 +8,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "backends/common/walk_options.h"
+
 #include "core/backend.h"
 #include "core/flake.h"
 
@@ -31,9 +33,6 @@ struct WideDepth {
     double inverse_radius;  ///< 1.0 / double(radius), as to_double_hit() computes it
 };
 
-/// How a batch is walked: one ray at a time, packets of rays, or chosen per batch.
-enum class WalkRule { kAuto, kSingle, kPacket };
-
 struct WideScene {
     const Family* families = nullptr;
     std::uint64_t family_count = 0;
@@ -41,7 +40,7 @@ struct WideScene {
     glm::vec3 root_center{0.0f};
     std::array<WideDepth, kMaxFlakeLevel> depths{};
     WalkRule rule = WalkRule::kAuto;
-    int in_flight = 4;  ///< single rays stepped in turn: 1, 2, 4 or 8
+    int in_flight = 4;  ///< single rays stepped in turn: 1, 2, 4 or 8 (WalkOptions)
 };
 
 /// The walks of one ISA variant.

@@ -58,20 +58,10 @@ void trace_groups(const WideScene& s, std::span<const Ray> rays, Result&& result
                     found.inverse_radius[l] = depth.inverse_radius;
                 }
             };
-            switch (s.in_flight) {
-                case 1:
-                    walk_interleaved<AnyHit, Count, 1>(s, single, n, start, counts, done);
-                    break;
-                case 2:
-                    walk_interleaved<AnyHit, Count, 2>(s, single, n, start, counts, done);
-                    break;
-                case 8:
-                    walk_interleaved<AnyHit, Count, 8>(s, single, n, start, counts, done);
-                    break;
-                default:
-                    walk_interleaved<AnyHit, Count, 4>(s, single, n, start, counts, done);
-                    break;
-            }
+            with_in_flight(s.in_flight, [&](auto flight) {
+                walk_interleaved<AnyHit, Count, decltype(flight)::value>(s, single, n, start,
+                                                                         counts, done);
+            });
         }
         result(k0, lanes, frays, found);
     }
