@@ -34,6 +34,7 @@
 #include "backends/registry.h"
 #include "bench/bench_context.h"
 #include "bench/bench_rays.h"
+#include "core/blas_threads.h"
 #include "core/flake.h"
 
 namespace sphereflake::bench {
@@ -200,7 +201,8 @@ std::vector<std::string> bench_specs() {
     if (!g_variants) return specs;
     specs.push_back("flake-wide:walk=single");
     specs.push_back("flake-wide:walk=packet");
-    for (const char* f : {"1", "2", "8"}) specs.push_back(std::string("flake-wide:flight=") + f);
+    for (const char* f : {"1", "2", "8"})
+        specs.push_back(std::string("flake-wide:flight=") + f);
     for (Isa isa : {Isa::kAvx2, Isa::kSse2})
         if (isa != best_isa() && cpu_supports(isa))
             specs.push_back("flake-wide:isa=" + std::string(isa_name(isa)));
@@ -248,6 +250,7 @@ void register_benchmarks() {
 }  // namespace sphereflake::bench
 
 int main(int argc, char** argv) {
+    sphereflake::stop_idle_blas_threads();  // they would take a core from the first runs
     namespace sb = sphereflake::bench;
     // Our one flag, taken out before Google Benchmark reads the rest.
     int kept = 1;

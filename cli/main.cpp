@@ -9,6 +9,7 @@
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "core/atomic_file.h"
+#include "core/blas_threads.h"
 #include "core/temporary_registry.h"
 #include "sphereflake_version.h"
 
@@ -24,6 +25,7 @@ int fail(int code, const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    sphereflake::stop_idle_blas_threads();  // they would take a core from the render
     sphereflake::remove_temporaries_on_signals();
     CLI::App app("sphereflake " SPHEREFLAKE_VERSION
                  ": render the classic sphereflake with interchangeable backends",

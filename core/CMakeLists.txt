@@ -1,5 +1,6 @@
 add_library(sphereflake_core STATIC
     atomic_file.cpp
+    blas_threads.cpp
     captured_stderr.cpp
     temporary_registry.cpp
     backend.cpp
@@ -17,4 +18,4 @@ add_library(sphereflake::core ALIAS sphereflake_core)
 target_include_directories(sphereflake_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sphereflake_core
     PUBLIC sphereflake::flags glm::glm TBB::tbb
-    PRIVATE OpenImageIO::OpenImageIO)
+    PRIVATE OpenImageIO::OpenImageIO ${CMAKE_DL_LIBS})
