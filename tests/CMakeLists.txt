@@ -7,6 +7,7 @@ include(GoogleTest)
 set(SPHEREFLAKE_REFERENCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_executable(sphereflake_test
+    blas_threads_test.cpp
     bench_smoke_test.cpp
     bvh_test.cpp
     camera_test.cpp
