@@ -151,7 +151,8 @@ struct SingleWalker {
     /// families[d]: the children placed at depth d; families[0] holds the root alone.
     PlacedFamily families[kMaxProceduralLevel];
 
-    /// Tests the root sphere and bound (scalar, as flake-wide's test_root()); afterwards
+    /// Tests the root sphere and bound, scalar (flake-wide tests them for a whole group in
+    /// lanes, wide_group_start.h; the same tests); afterwards
     /// done() tells whether any family is left to visit.
     void start(const ProceduralScene& s, const FloatRay& ray, SphereId ignore_sphere) {
         r = ray;
