@@ -13,6 +13,8 @@
 #include <limits>
 #include <type_traits>
 
+#include <glm/vec3.hpp>
+
 #include "backends/common/simd_lanes.h"
 #include "core/float_ray.h"
 #include "core/ray.h"
@@ -236,6 +238,15 @@ struct FoundLanes {
 
     FoundLanes() {
         for (auto& i : id) i = kNone;
+    }
+
+    /// Lane l's sphere: its centre as stored, and `depth`'s radius and 1 / radius (any
+    /// layout's per-depth row with those two members).
+    template <typename Depth>
+    void set_sphere(int l, const glm::vec3& centre, const Depth& depth) {
+        cx[l] = centre.x, cy[l] = centre.y, cz[l] = centre.z;
+        radius[l] = depth.radius;
+        inverse_radius[l] = depth.inverse_radius;
     }
 };
 

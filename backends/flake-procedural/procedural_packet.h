@@ -113,15 +113,8 @@ PacketFound<W> walk_packet(const ProceduralScene& s, const FloatRayLanes<W>& r,
             if (inner) counts->bound_tests += 9 * rays_here;
         }
         // Place the family once for every ray of the packet.
-        const PlacedFamily& from = families[e.depth];
-        const auto j0 = static_cast<std::size_t>(e.lane);
-        PlacedFamily& placed = families[depth];
-        placed.first_id =
-            from.first_id + j0 * s.depths[static_cast<std::size_t>(e.depth)].id_step + 1;
         FloatFamily f;
-        place_family(s, glm::dvec3(from.cx[j0], from.cy[j0], from.cz[j0]),
-                     glm::dvec3(from.ax[j0], from.ay[j0], from.az[j0]), child.distance, placed,
-                     f);
+        const PlacedFamily& placed = place_child_family(s, families, e.depth, e.lane, f);
 
         const Ints<W> on = (lane_bit & active) != zero_u;
         const Floats<W> radius_sq = splat<W>(child.radius_sq),

@@ -95,6 +95,25 @@ inline Floats<kWidth> join_halves(HalfFloats lo, HalfFloats hi) {
     }
 }
 
+/// Places the family of node `lane` of families[parent_depth] into families[parent_depth +
+/// 1] (its double centres and axes, and its first id), and its float centres into `rounded`:
+/// what a walk does when it visits that node, single ray or packet.
+[[gnu::always_inline]] inline PlacedFamily& place_child_family(const ProceduralScene& s,
+                                                               PlacedFamily* families,
+                                                               int parent_depth, int lane,
+                                                               FloatFamily& rounded) {
+    const PlacedFamily& from = families[parent_depth];
+    const auto j = static_cast<std::size_t>(lane);
+    PlacedFamily& placed = families[parent_depth + 1];
+    placed.first_id =
+        from.first_id + j * s.depths[static_cast<std::size_t>(parent_depth)].id_step + 1;
+    place_family(s, glm::dvec3(from.cx[j], from.cy[j], from.cz[j]),
+                 glm::dvec3(from.ax[j], from.ay[j], from.az[j]),
+                 s.depths[static_cast<std::size_t>(parent_depth + 1)].distance, placed,
+                 rounded);
+    return placed;
+}
+
 /// A walk's answer for one ray: the sphere, its float t, its float centre and depth.
 struct Found {
     float t = 0;
@@ -190,17 +209,10 @@ struct SingleWalker {
         if (to_far > 0 && to_far * to_far > e.disc) return;
 
         // Place the children in double, as the generator does, and round them to float.
-        const PlacedFamily& from = families[e.depth];
-        const auto j0 = static_cast<std::size_t>(e.lane);
         const int depth = e.depth + 1;  // the children's
         const ProceduralDepth& child = s.depths[static_cast<std::size_t>(depth)];
-        PlacedFamily& placed = families[depth];
-        placed.first_id =
-            from.first_id + j0 * s.depths[static_cast<std::size_t>(e.depth)].id_step + 1;
         FloatFamily f;
-        place_family(s, glm::dvec3(from.cx[j0], from.cy[j0], from.cz[j0]),
-                     glm::dvec3(from.ax[j0], from.ay[j0], from.az[j0]), child.distance, placed,
-                     f);
+        const PlacedFamily& placed = place_child_family(s, families, e.depth, e.lane, f);
         const bool inner = depth + 1 < s.level;
         if constexpr (Count) {
             ++counts->nodes;

@@ -37,12 +37,8 @@ void trace_groups(const ProceduralScene& s, std::span<const Ray> rays, Result&& 
                 found.id[l] = f.id[l];
                 if constexpr (!AnyHit && !Count) {
                     if (f.id[l] == kNoSphere) continue;
-                    found.cx[l] = f.center[l].x, found.cy[l] = f.center[l].y;
-                    found.cz[l] = f.center[l].z;
-                    const ProceduralDepth& depth =
-                        s.depths[static_cast<std::size_t>(f.depth[l])];
-                    found.radius[l] = depth.radius;
-                    found.inverse_radius[l] = depth.inverse_radius;
+                    found.set_sphere(l, f.center[l],
+                                     s.depths[static_cast<std::size_t>(f.depth[l])]);
                 }
             }
             result(k0, lanes, frays, found);
@@ -55,10 +51,7 @@ void trace_groups(const ProceduralScene& s, std::span<const Ray> rays, Result&& 
             found.id[l] = f.id;
             if constexpr (!AnyHit && !Count) {
                 if (f.id == kNoSphere) return;
-                found.cx[l] = f.center.x, found.cy[l] = f.center.y, found.cz[l] = f.center.z;
-                const ProceduralDepth& depth = s.depths[static_cast<std::size_t>(f.depth)];
-                found.radius[l] = depth.radius;
-                found.inverse_radius[l] = depth.inverse_radius;
+                found.set_sphere(l, f.center, s.depths[static_cast<std::size_t>(f.depth)]);
             }
         };
         with_in_flight(s.in_flight, [&](auto flight) {

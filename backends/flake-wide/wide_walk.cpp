@@ -36,11 +36,7 @@ void trace_groups(const WideScene& s, std::span<const Ray> rays, Result&& result
             if constexpr (!AnyHit && !Count)
                 for (int l = 0; l < n; ++l) {
                     if (f.id[l] == kNoStoredSphere) continue;
-                    const glm::vec3 c = packet_center<W>(s, f, l);
-                    found.cx[l] = c.x, found.cy[l] = c.y, found.cz[l] = c.z;
-                    const WideDepth& depth = s.depths[f.depth[l]];
-                    found.radius[l] = depth.radius;
-                    found.inverse_radius[l] = depth.inverse_radius;
+                    found.set_sphere(l, packet_center<W>(s, f, l), s.depths[f.depth[l]]);
                 }
         } else {
             const GroupStart<W> start = start_group<AnyHit, Count>(s, frays, counts);
@@ -51,11 +47,8 @@ void trace_groups(const WideScene& s, std::span<const Ray> rays, Result&& result
                 found.id[l] = f.id;
                 if constexpr (!AnyHit && !Count) {
                     if (f.id == kNoStoredSphere) return;
-                    const glm::vec3 c = found_center(s, f);
-                    found.cx[l] = c.x, found.cy[l] = c.y, found.cz[l] = c.z;
-                    const WideDepth& depth = s.depths[static_cast<std::size_t>(f.depth)];
-                    found.radius[l] = depth.radius;
-                    found.inverse_radius[l] = depth.inverse_radius;
+                    found.set_sphere(l, found_center(s, f),
+                                     s.depths[static_cast<std::size_t>(f.depth)]);
                 }
             };
             with_in_flight(s.in_flight, [&](auto flight) {
