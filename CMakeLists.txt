@@ -37,7 +37,7 @@ add_library(sphereflake_flags INTERFACE)
 add_library(sphereflake::flags ALIAS sphereflake_flags)
 # -Wno-restrict: GCC 12 reports std::string concatenation falsely (GCC bug 105329).
 target_compile_options(sphereflake_flags INTERFACE
-    -Wall -Wextra -Wpedantic -Wno-restrict -ffp-contract=off -fno-fast-math
+    -Wall -Wextra -Wpedantic -Wno-restrict -ffp-contract=off -fno-fast-math -fno-math-errno
     $<$<BOOL:${SPHEREFLAKE_NATIVE}>:-march=native>)
 target_compile_definitions(sphereflake_flags INTERFACE
     GLM_FORCE_XYZW_ONLY GLM_FORCE_CTOR_INIT)

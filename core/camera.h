@@ -45,6 +45,12 @@ class Camera {
         return Ray{eye_, normalize(base + offsets_[static_cast<std::size_t>(sample)])};
     }
 
+    /// primary_ray() for every sample of pixels [column0, column1) of `row`, written to
+    /// `out` pixel by pixel, samples in order: the same operations two columns at a time in
+    /// SIMD lanes, so the same bits (the per-sample square root and division measured as
+    /// half of the renderer's own time at level 6).
+    void primary_rays(int row, int column0, int column1, Ray* out) const;
+
   private:
     View view_;
     glm::dvec3 eye_{0.0, 0.0, -4.5};

@@ -38,9 +38,8 @@ struct TileTracer {
         // Written in place: push_back's capacity check per ray measured in the profile.
         primary.resize(static_cast<std::size_t>(row1 - row0) * (col1 - col0) * spp);
         Ray* ray = primary.data();
-        for (int i = row0; i < row1; ++i)
-            for (int j = col0; j < col1; ++j)
-                for (int s = 0; s < spp; ++s) *ray++ = camera->primary_ray(i, j, s);
+        for (int i = row0; i < row1; ++i, ray += static_cast<std::ptrdiff_t>(col1 - col0) * spp)
+            camera->primary_rays(i, col0, col1, ray);
         hits.resize(primary.size());
         backend->intersect(primary, hits);
 

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <set>
+#include <tuple>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <glm/geometric.hpp>
@@ -55,6 +57,32 @@ TEST(Camera, PrimaryRaysAreUnitAndStartAtTheEye) {
     // Row 0 is the top of the picture: its rays go up (+y), the last row's go down.
     EXPECT_GT(camera.primary_ray(0, 0, 0).direction.y, 0.0);
     EXPECT_LT(camera.primary_ray(31, 0, 0).direction.y, 0.0);
+}
+
+// The row form computes two columns at a time in lanes: the same bits as one ray at a time,
+// for odd and even spans, every sample count, wide and tall pictures.
+TEST(Camera, RowOfRaysIsBitIdenticalToOneAtATime) {
+    for (const View view : {View{64, 32, 4}, View{7, 19, 1}, View{33, 5, 16}}) {
+        const Camera camera(view);
+        for (const auto [row, column0, column1] :
+             {std::tuple{0, 0, view.width}, std::tuple{view.height - 1, 3, 4},
+              std::tuple{view.height / 2, 1, view.width}}) {
+            std::vector<Ray> rays(static_cast<std::size_t>(column1 - column0) * view.spp);
+            camera.primary_rays(row, column0, column1, rays.data());
+            std::size_t k = 0;
+            for (int j = column0; j < column1; ++j)
+                for (int s = 0; s < view.spp; ++s, ++k) {
+                    const Ray want = camera.primary_ray(row, j, s);
+                    EXPECT_EQ(rays[k].origin, want.origin);
+                    EXPECT_EQ(rays[k].direction, want.direction)
+                        << view.width << "x" << view.height << " row " << row << " column " << j
+                        << " sample " << s;
+                    EXPECT_EQ(rays[k].tnear, want.tnear);
+                    EXPECT_EQ(rays[k].tfar, want.tfar);
+                    EXPECT_EQ(rays[k].ignore_sphere, want.ignore_sphere);
+                }
+        }
+    }
 }
 
 TEST(Camera, SupportedSampleCounts) {
