@@ -128,8 +128,10 @@ struct FloatRayLanes {
 /// batch, and lanes from n on are masked off afterwards.
 inline Longs ray_indices(int c, int n) {
     Longs index;
-    for (int l = 0; l < kDoubleWidth; ++l) index[l] = std::min(c * kDoubleWidth + l, n - 1);
-    return index;
+    for (int l = 0; l < kDoubleWidth; ++l) index[l] = c * kDoubleWidth + l;
+    // One vector minimum: std::min lane by lane compiled to a compare-and-branch per lane.
+    const Longs last = Longs{} + (n - 1);
+    return index < last ? index : last;
 }
 
 /// The double at byte `offset` of each indexed ray, one register of them: a gather where the
@@ -256,6 +258,15 @@ template <int W, typename Id>
 inline void write_double_hits(const RayLanes<W>& r, const FloatRayLanes<W>& f,
                               const FoundLanes<W, Id>& found, Hit* hits) {
     for (int c = 0; c * kDoubleWidth < f.n; ++c) {
+        const int end = std::min(f.n, (c + 1) * kDoubleWidth);
+        bool any = false;
+        for (int l = c * kDoubleWidth; l < end; ++l) any |= found.id[l] != found.kNone;
+        if (!any) {
+            // Every lane missed: no square root and division for them (the sky around the
+            // flake is whole registers of misses).
+            for (int l = c * kDoubleWidth; l < end; ++l) hits[l] = Hit{};
+            continue;
+        }
         const auto widen = [&](const float* lanes) {
             return __builtin_convertvector(chunk<HalfFloats>(lanes, c), Doubles);
         };

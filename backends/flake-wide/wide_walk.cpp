@@ -33,11 +33,17 @@ void trace_groups(const WideScene& s, std::span<const Ray> rays, Result&& result
             const PacketFound<W> f = walk_packet<AnyHit, Count>(s, frays, counts);
             std::memcpy(found.t, &f.t, sizeof found.t);
             std::memcpy(found.id, &f.id, sizeof found.id);
-            if constexpr (!AnyHit && !Count)
+            if constexpr (!AnyHit && !Count) {
+                std::memcpy(found.cx, &f.cx, sizeof found.cx);
+                std::memcpy(found.cy, &f.cy, sizeof found.cy);
+                std::memcpy(found.cz, &f.cz, sizeof found.cz);
                 for (int l = 0; l < n; ++l) {
                     if (f.id[l] == kNoStoredSphere) continue;
-                    found.set_sphere(l, packet_center<W>(s, f, l), s.depths[f.depth[l]]);
+                    const WideDepth& depth = s.depths[f.depth[l]];
+                    found.radius[l] = depth.radius;
+                    found.inverse_radius[l] = depth.inverse_radius;
                 }
+            }
         } else {
             const GroupStart<W> start = start_group<AnyHit, Count>(s, frays, counts);
             FloatRay single[W];
