@@ -19,9 +19,9 @@ namespace {
 
 constexpr std::size_t kRaysPerLevel = 100000;
 constexpr std::uint64_t kSeed = 20051213;
-constexpr test::RayOrigins kAllOrigins[] = {test::RayOrigins::kOutside,
-                                            test::RayOrigins::kInside, test::RayOrigins::kFar,
-                                            test::RayOrigins::kSurface};
+constexpr test::RayOrigins kAllOrigins[] = {
+    test::RayOrigins::kOutside, test::RayOrigins::kInside, test::RayOrigins::kFar,
+    test::RayOrigins::kSurface, test::RayOrigins::kGrazing};
 
 /// Runs a batch query in parallel chunks: the oracles are slow.
 template <typename Query>

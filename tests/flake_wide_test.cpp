@@ -60,7 +60,8 @@ TEST(FlakeWide, TwelveBytesASphere) {
 }
 
 // A ray down the axis towards the root meets it first: one family opened for the children it
-// passes, whatever the walk; packets count their families once per packet as well.
+// passes, whatever the walk; packets count their families once per packet as well, and test
+// only the children their beam comes near.
 TEST(FlakeWide, CountsFamiliesAndTests) {
     std::vector<Ray> rays(64, Ray{glm::dvec3(0, 0, -4.5), glm::dvec3(0, 0, 1)});
     for (const std::string& spec : test::flake_wide_specs()) {
@@ -69,12 +70,16 @@ TEST(FlakeWide, CountsFamiliesAndTests) {
         ASSERT_TRUE(counts) << spec;
         EXPECT_EQ(counts->rays, rays.size()) << spec;
         EXPECT_GE(counts->nodes, rays.size()) << spec;
-        EXPECT_EQ(counts->sphere_tests, 9 * counts->nodes) << spec;
         EXPECT_GT(counts->bound_tests, 0u) << spec;
         if (spec.find("packet") != std::string::npos) {
             EXPECT_GT(counts->packets, 0u) << spec;
             EXPECT_LE(counts->packet_nodes, counts->nodes) << spec;
+            // Identical rays make a beam of no width: each ray tests only the children the
+            // beam comes near, fewer than all nine of every family it opens.
+            EXPECT_GT(counts->sphere_tests, 0u) << spec;
+            EXPECT_LT(counts->sphere_tests, 9 * counts->nodes) << spec;
         } else {
+            EXPECT_EQ(counts->sphere_tests, 9 * counts->nodes) << spec;
             EXPECT_EQ(counts->packets, 0u) << spec;
         }
     }

@@ -12,6 +12,57 @@ namespace sphereflake::test {
 namespace {
 
 constexpr double kFlakeBall = 2.0;
+constexpr std::size_t kBundleSize = 16;
+
+/// What the rays of one grazing bundle share.
+struct Bundle {
+    glm::dvec3 center{0.0};  ///< the sphere grazed
+    double radius = 0;
+    glm::dvec3 origin{0.0};  ///< the bundle's origin, 2.5 to 6 from the sphere
+    glm::dvec3 direction{0.0};
+    glm::dvec3 side{0.0};   ///< where on the silhouette the bundle passes, about
+    double spread = 0;      ///< how far each ray's side strays from it: 1e-4 to 1
+    bool parallel = false;  ///< one direction from nearby origins, or a fan from one
+};
+
+/// A unit vector perpendicular to the unit vector `v`, about `about` (perpendicular too) as
+/// far as `spread` says (0: `about` itself; 1 and more: anywhere).
+glm::dvec3 near_perpendicular(SeededRandom& random, const glm::dvec3& v,
+                              const glm::dvec3& about, double spread) {
+    glm::dvec3 u;
+    do {
+        u = about + random.unit_vector() * spread;
+        u -= v * dot(u, v);
+    } while (dot(u, u) < 1e-12);
+    return normalize(u);
+}
+
+Bundle start_bundle(SeededRandom& random, const std::vector<FlakeNode>& spheres) {
+    const FlakeNode& s = spheres[random.below(spheres.size())];
+    Bundle b;
+    b.center = s.center, b.radius = s.radius;
+    b.origin = s.center + random.unit_vector() * random.uniform(2.5, 6);
+    b.direction = normalize(b.center - b.origin);
+    b.side = near_perpendicular(random, b.direction, glm::dvec3(0.0), 1.0);
+    b.spread = std::pow(10.0, random.uniform(-4, 0));
+    b.parallel = random.below(2) == 0;
+    return b;
+}
+
+/// A ray of `b` passing its sphere's centre at (1 + delta) radii, |delta| from 1e-7 to 1e-2.
+Ray grazing_ray(SeededRandom& random, const Bundle& b) {
+    const double delta = (random.below(2) ? 1 : -1) * std::pow(10.0, random.uniform(-7, -2));
+    const double pass = b.radius * (1 + delta);
+    if (b.parallel) {
+        // One direction for the bundle, origins where it grazes the sphere, 3 back.
+        const glm::dvec3 side = near_perpendicular(random, b.direction, b.side, b.spread);
+        return Ray{b.center + side * pass - b.direction * 3.0, b.direction};
+    }
+    const glm::dvec3 side = near_perpendicular(random, b.direction, b.side, b.spread);
+    // Aimed at a point beside the centre, across the view: passes at about `pass` (the
+    // sphere is small next to the distance, so the angle changes it by under 1e-2 of r).
+    return Ray{b.origin, normalize(b.center + side * pass - b.origin)};
+}
 
 }  // namespace
 
@@ -25,6 +76,8 @@ const char* to_string(RayOrigins origins) {
             return "far";
         case RayOrigins::kSurface:
             return "surface";
+        case RayOrigins::kGrazing:
+            return "grazing";
     }
     return "?";
 }
@@ -33,12 +86,14 @@ std::vector<Ray> random_rays(RayOrigins origins, std::size_t count, std::uint64_
                              int level) {
     SeededRandom random(seed);
     std::vector<FlakeNode> spheres;
-    if (origins == RayOrigins::kSurface) {
+    if (origins == RayOrigins::kSurface || origins == RayOrigins::kGrazing) {
         spheres.resize(flake_sphere_count(level));
         generate_flake(FlakeLayout(level), [&](const FlakeNode& n) { spheres[n.index] = n; });
     }
     std::vector<Ray> rays(count);
-    for (Ray& ray : rays) {
+    Bundle bundle;
+    for (std::size_t k = 0; k < rays.size(); ++k) {
+        Ray& ray = rays[k];
         switch (origins) {
             case RayOrigins::kOutside:
             case RayOrigins::kFar: {
@@ -61,6 +116,10 @@ std::vector<Ray> random_rays(RayOrigins origins, std::size_t count, std::uint64_
                 ray.ignore_sphere = s.index;
                 break;
             }
+            case RayOrigins::kGrazing:
+                if (k % kBundleSize == 0) bundle = start_bundle(random, spheres);
+                ray = grazing_ray(random, bundle);
+                break;
         }
         // One ray in four searches a random segment only.
         if (random.below(4) == 0) {

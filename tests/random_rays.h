@@ -16,6 +16,13 @@ enum class RayOrigins {
     kInside,   ///< anywhere in the flake's ball (inside spheres too), any direction
     kFar,      ///< 10^5 to 3 10^5 away (as Embree's tests do), aimed into the flake's ball
     kSurface,  ///< on a sphere of the flake, leaving it, ignoring it (as shadow rays do)
+    /// Bundles of 16 rays (one packet of the widest walk), aligned to 16 in the set, that
+    /// graze one sphere's silhouette within 1e-7 to 1e-2 of its radius, in or out: half
+    /// the bundles fan out from one origin (as camera rays do), half run parallel from
+    /// origins up to 1e-3 apart (as shadow rays do). The packet walk skips a family's
+    /// children for a whole bundle when no ray can come near them; these rays check that
+    /// it never skips one a ray would have hit.
+    kGrazing,
 };
 
 const char* to_string(RayOrigins origins);

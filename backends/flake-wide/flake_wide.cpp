@@ -48,7 +48,8 @@ BuildStats FlakeWide::build_structure(int level) {
                             .radius_sq = radius * radius,
                             .bound_sq = bound * bound,
                             .id_step = static_cast<std::uint32_t>(depth.subtree_size),
-                            .inverse_radius = 1.0 / static_cast<double>(radius)};
+                            .inverse_radius = 1.0 / static_cast<double>(radius),
+                            .reach = depth.height > 1 ? bound : radius};
     }
     s.family_count = family_count(level);
     // Uninitialised, pre-faulted pages (core/large_array.h): the generator writes every lane.

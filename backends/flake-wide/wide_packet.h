@@ -5,6 +5,7 @@
 // keeps the entry distance of every ray that met its bound; when it is popped, rays whose
 // closest hit is already nearer drop out. Per-ISA code.
 
+#include <algorithm>
 #include <cstdint>
 
 #include "backends/common/ray_lanes.h"
@@ -28,25 +29,80 @@ struct PacketEntry {
 template <int W>
 struct PacketFound {
     Floats<W> t;
-    UInts<W> id;     ///< kNoStoredSphere: miss
-    UInts<W> slot;   ///< 9 * family + lane of the sphere's centre; kNoStoredSphere: the root
+    UInts<W> id;  ///< kNoStoredSphere: miss
+    // The sphere's centre, kept with each accepted hit (three blends) rather than found
+    // again from its family slot per lane afterwards: that took 20-odd scalar instructions
+    // per hit ray, next to some 50 for the whole packet walk per ray at level 6.
+    Floats<W> cx, cy, cz;
     UInts<W> depth;  ///< the sphere's depth
 };
 
-/// The centre of lane l's sphere.
+/// The packet as one beam: a reference ray (a traced lane's) and how far any other traced
+/// ray's origin and direction lie from it. If a point c is farther than reach + spread(c)
+/// from the reference ray's line, with spread(c) = origin_gap + (|c - o| + origin_gap) *
+/// direction_gap, no ray of the packet passes within reach of c: along any ray i, at the
+/// parameter t of its closest approach (|t| <= |c - o_i|), |(o_i + t d_i) - (o + t d)| <=
+/// |o_i - o| + |t| |d_i - d|. So a family's children beyond it can be skipped for the whole
+/// packet, tested 9 at a time, where every ray would have tested each of them.
 template <int W>
-inline glm::vec3 packet_center(const WideScene& s, const PacketFound<W>& f, int l) {
-    if (f.slot[l] == kNoStoredSphere) return s.root_center;
-    const Family& fam = s.families[f.slot[l] / 9];
-    const std::uint32_t j = f.slot[l] % 9;
-    return {fam.x[j], fam.y[j], fam.z[j]};
+struct PacketBeam {
+    float ox, oy, oz, dx, dy, dz;
+    float origin_gap, direction_gap;  ///< maxima over the traced rays, rounded up
+};
+
+template <int W>
+inline PacketBeam<W> packet_beam(const FloatRayLanes<W>& r, Ints<W> traced) {
+    const int l = __builtin_ctz(r.traceable);
+    PacketBeam<W> beam{r.ox[l], r.oy[l], r.oz[l], r.dx[l], r.dy[l], r.dz[l], 0.0f, 0.0f};
+    const auto gap = [&](Floats<W> x, Floats<W> y, Floats<W> z, float x0, float y0, float z0) {
+        const Floats<W> ax = x - splat<W>(x0), ay = y - splat<W>(y0), az = z - splat<W>(z0);
+        const Floats<W> g = sqrt_lanes<W>(ax * ax + ay * ay + az * az);
+        float most = 0.0f;
+        for (int i = 0; i < W; ++i)
+            if (traced[i]) most = std::max(most, g[i]);
+        return most;
+    };
+    // Rounded up by far more than the few ulps of the float arithmetic above.
+    constexpr float kSlack = 1.001f;
+    beam.origin_gap = gap(r.ox, r.oy, r.oz, beam.ox, beam.oy, beam.oz) * kSlack;
+    beam.direction_gap = gap(r.dx, r.dy, r.dz, beam.dx, beam.dy, beam.dz) * kSlack;
+    return beam;
+}
+
+/// Bit j: some ray of the beam may pass within `reach` of child j of `fam`. The margin
+/// (1e-4 of the distances involved, plus 1e-5) covers the float rounding of this test and
+/// of the rays' own tests (a few ulps of those distances, about 1e-6 of them) many times.
+template <int W>
+inline unsigned beam_meets_children(const PacketBeam<W>& beam, const Family& fam, float reach) {
+    constexpr int kChunks = (9 + W - 1) / W;
+    unsigned bits = 0;
+    for (int c = 0; c < kChunks; ++c) {
+        const int count = std::min(W, 9 - c * W);
+        const Floats<W> fx = load_first<W>(fam.x + c * W, count) - splat<W>(beam.ox),
+                        fy = load_first<W>(fam.y + c * W, count) - splat<W>(beam.oy),
+                        fz = load_first<W>(fam.z + c * W, count) - splat<W>(beam.oz);
+        const Floats<W> b =
+            fx * splat<W>(beam.dx) + fy * splat<W>(beam.dy) + fz * splat<W>(beam.dz);
+        const Floats<W> lx = fx - b * splat<W>(beam.dx), ly = fy - b * splat<W>(beam.dy),
+                        lz = fz - b * splat<W>(beam.dz);
+        const Floats<W> miss_sq = lx * lx + ly * ly + lz * lz;
+        const Floats<W> far =
+            sqrt_lanes<W>(fx * fx + fy * fy + fz * fz) + splat<W>(beam.origin_gap);
+        const Floats<W> allowed = splat<W>(reach + beam.origin_gap + 1e-5f) +
+                                  far * splat<W>(beam.direction_gap + 1e-4f) +
+                                  splat<W>(1e-4f * reach);
+        const unsigned near = cmp_bits<Cmp::kLe, W>(miss_sq, allowed * allowed);
+        bits |= (near & ((1u << count) - 1)) << (c * W);
+    }
+    return bits;
 }
 
 template <bool AnyHit, bool Count, int W = kWidth>
 PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
                            TraversalCounts* counts) {
     PacketFound<W> found{splat<W>(0.0f), UInts<W>{} + kNoStoredSphere,
-                         UInts<W>{} + kNoStoredSphere, UInts<W>{}};
+                         splat<W>(0.0f), splat<W>(0.0f),
+                         splat<W>(0.0f), UInts<W>{}};
     if constexpr (Count) ++counts->packets;
     UInts<W> lane_bit;
     for (int l = 0; l < W; ++l) lane_bit[l] = 1u << l;
@@ -71,6 +127,9 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
         const Ints<W> accept = root_within & (t > tnear) & (t < closest);
         found.t = accept ? t : found.t;
         found.id = accept ? zero_u : found.id;
+        found.cx = accept ? splat<W>(s.root_center.x) : found.cx;
+        found.cy = accept ? splat<W>(s.root_center.y) : found.cy;
+        found.cz = accept ? splat<W>(s.root_center.z) : found.cz;
         if constexpr (AnyHit) {
             live &= ~mask_bits<W>(accept);
             closest = accept ? splat<W>(-INFINITY) : closest;
@@ -85,6 +144,7 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
     }
     if (!live) return found;
 
+    const PacketBeam<W> beam = packet_beam<W>(r, traced);
     PacketEntry<W> stack[kStackSize];
     int top = 0;
     stack[top++] = PacketEntry<W>{tnear, splat<W>(INFINITY), live, 0.0f, 0, 0, 0};
@@ -102,17 +162,22 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
         const Family& fam = s.families[family];
         const WideDepth& child = s.depths[static_cast<std::size_t>(depth)];
         const bool inner = depth + 1 < s.level;
+        const unsigned near_children = beam_meets_children<W>(beam, fam, child.reach);
         if constexpr (Count) {
+            // Each ray tests the children the beam comes near (once for the whole packet,
+            // counted as one bound test per child and packet), not all nine.
             const auto rays_here = static_cast<unsigned>(__builtin_popcount(active));
+            const auto tested = static_cast<unsigned>(__builtin_popcount(near_children));
             ++counts->packet_nodes;
             counts->nodes += rays_here;
-            counts->sphere_tests += 9 * rays_here;
-            if (inner) counts->bound_tests += 9 * rays_here;
+            counts->sphere_tests += tested * rays_here;
+            counts->bound_tests += 9 + (inner ? tested * rays_here : 0);
         }
         const Floats<W> radius_sq = splat<W>(child.radius_sq),
                         bound_sq = splat<W>(child.bound_sq);
         const int base = top;
-        for (std::uint32_t j = 0; j < 9; ++j) {
+        for (unsigned near = near_children; near; near &= near - 1) {
+            const auto j = static_cast<std::uint32_t>(__builtin_ctz(near));
             const LaneProjection<W> p =
                 project_lanes<W>(ox, oy, oz, dx, dy, dz, splat<W>(fam.x[j]), splat<W>(fam.y[j]),
                                  splat<W>(fam.z[j]));
@@ -133,7 +198,9 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
                 if (const unsigned bits = mask_bits<W>(accept)) {
                     found.t = accept ? t : found.t;
                     found.id = accept ? ids : found.id;
-                    found.slot = accept ? UInts<W>{} + (9 * family + j) : found.slot;
+                    found.cx = accept ? splat<W>(fam.x[j]) : found.cx;
+                    found.cy = accept ? splat<W>(fam.y[j]) : found.cy;
+                    found.cz = accept ? splat<W>(fam.z[j]) : found.cz;
                     found.depth = accept ? UInts<W>{} + std::uint32_t(depth) : found.depth;
                     if constexpr (AnyHit) {
                         live &= ~bits;

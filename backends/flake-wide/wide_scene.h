@@ -31,6 +31,9 @@ struct WideDepth {
     float bound_sq;         ///< squared padded subtree bound; 0 for leaves
     std::uint32_t id_step;  ///< subtree size: pre-order ids of siblings differ by this
     double inverse_radius;  ///< 1.0 / double(radius), as to_double_hit() computes it
+    /// How near a ray must pass a node's centre to meet anything of its subtree: the padded
+    /// bound's radius, or the sphere's for leaves (the packet walk's beam test).
+    float reach;
 };
 
 struct WideScene {
