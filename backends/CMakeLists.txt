@@ -6,11 +6,13 @@ include(common/isa_variants.cmake)
 add_library(sphereflake_simd_common STATIC common/isa.cpp common/walk_options.cpp)
 
 add_library(sphereflake_skiparray STATIC skiparray/skiparray.cpp)
-sphereflake_isa_variants(sphereflake_skiparray skip_kernels skiparray/skip_walk.cpp)
+sphereflake_isa_variants(sphereflake_skiparray skip_kernels skiparray/skip_walk.cpp
+    skiparray/skip_build.cpp)
 target_link_libraries(sphereflake_skiparray PUBLIC sphereflake_simd_common)
 
 add_library(sphereflake_flake_wide STATIC flake-wide/flake_wide.cpp)
-sphereflake_isa_variants(sphereflake_flake_wide wide_kernels flake-wide/wide_walk.cpp)
+sphereflake_isa_variants(sphereflake_flake_wide wide_kernels flake-wide/wide_walk.cpp
+    flake-wide/wide_build.cpp)
 target_link_libraries(sphereflake_flake_wide PUBLIC sphereflake_simd_common)
 
 # No sphere stored: each family placed during the walk (levels past any memory, 64-bit ids).

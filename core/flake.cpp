@@ -62,6 +62,14 @@ const RingAngles& ring_angles() {
     return ring;
 }
 
+RingTables ring_tables() {
+    const RingAngles& ring = ring_angles();
+    RingTables tables;
+    for (std::size_t i = 0; i < 9; ++i)
+        tables.sin[i] = ring.sin[i], tables.cos[i] = ring.cos[i], tables.lift[i] = ring.lift[i];
+    return tables;
+}
+
 std::array<ChildPlacement, 9> place_children(const glm::dvec3& center, const glm::dvec3& axis,
                                              double radius, double child_radius) {
     static const RingAngles& ring = ring_angles();

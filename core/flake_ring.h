@@ -56,6 +56,13 @@ struct RingAngles {
 /// The ring angles, computed once with the very calls and steps of 2005 (core/flake.cpp).
 const RingAngles& ring_angles();
 
+/// ring_angles() as plain arrays aligned for the lane loads of code that places 8 children
+/// a register at a time (backends/common/family_lanes.h).
+struct RingTables {
+    alignas(64) double sin[9], cos[9], lift[9];
+};
+RingTables ring_tables();
+
 /// Child i's unit direction from its parent's centre (also the child's own axis), written
 /// out per component for a scalar `T` (double: the generator) or a vector of doubles (a walk
 /// placing several children at once in SIMD lanes, with `sqrt` its lane-wise square root):

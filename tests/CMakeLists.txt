@@ -22,9 +22,11 @@ add_executable(sphereflake_test
     flake_procedural_test.cpp
     flake_wide_test.cpp
     float_separation_test.cpp
+    family_generator_test.cpp
     generator_test.cpp
     heatmap_cli_test.cpp
     image_io_test.cpp
+    large_array_test.cpp
     output_integrity_test.cpp
     reference_image_test.cpp
     render_test.cpp

@@ -41,12 +41,7 @@ BuildStats FlakeProcedural::build_structure(int level) {
     procedural::ProceduralScene& s = scene_;
     s.level = level;
     s.root_axis = flake_root_axis();
-    const detail::RingAngles& ring = detail::ring_angles();
-    for (std::size_t i = 0; i < procedural::kRingLanes; ++i) {
-        s.ring_sin[i] = ring.sin[i];
-        s.ring_cos[i] = ring.cos[i];
-        s.ring_lift[i] = ring.lift[i];
-    }
+    s.ring = detail::ring_tables();
     for (int d = 0; d < level; ++d) {
         const FlakeDepth& depth = layout.depth(d);
         // The same float radius and padded bound as skiparray's and flake-wide's tables.
@@ -59,7 +54,8 @@ BuildStats FlakeProcedural::build_structure(int level) {
                                         .radius_sq = radius * radius,
                                         .bound_sq = bound * bound,
                                         .id_step = depth.subtree_size,
-                                        .inverse_radius = 1.0 / static_cast<double>(radius)};
+                                        .inverse_radius = 1.0 / static_cast<double>(radius),
+                                        .reach = depth.height > 1 ? bound : radius};
     }
     return {0, estimate_bytes(level), 0, layout.sphere_count()};
 }

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 
+#include "backends/common/packet_beam.h"
 #include "backends/flake-procedural/procedural_single.h"
 
 namespace sphereflake::procedural::SPHEREFLAKE_ISA_NS {
@@ -91,6 +92,7 @@ PacketFound<W> walk_packet(const ProceduralScene& s, const FloatRayLanes<W>& r,
     families[0].cx[0] = families[0].cy[0] = families[0].cz[0] = 0.0;
     families[0].ax[0] = s.root_axis.x, families[0].ay[0] = s.root_axis.y;
     families[0].az[0] = s.root_axis.z, families[0].first_id = 0;
+    const PacketBeam<W> beam = packet_beam<W>(r, traced);
     PacketEntry<W> stack[kStackSize];
     int top = 0;
     stack[top++] = PacketEntry<W>{tnear, splat<W>(INFINITY), live, 0.0f, 0, 0};
@@ -105,22 +107,29 @@ PacketFound<W> walk_packet(const ProceduralScene& s, const FloatRayLanes<W>& r,
         const int depth = e.depth + 1;  // the children's depth
         const ProceduralDepth& child = s.depths[static_cast<std::size_t>(depth)];
         const bool inner = depth + 1 < s.level;
-        if constexpr (Count) {
-            const auto rays_here = static_cast<unsigned>(__builtin_popcount(active));
-            ++counts->packet_nodes;
-            counts->nodes += rays_here;
-            counts->sphere_tests += 9 * rays_here;
-            if (inner) counts->bound_tests += 9 * rays_here;
-        }
         // Place the family once for every ray of the packet.
         FloatFamily f;
         const PlacedFamily& placed = place_child_family(s, families, e.depth, e.lane, f);
+        unsigned near_children = 0;
+        for (int c = 0; c < kFloatChunks; ++c)
+            near_children |= beam_meets_lanes<W>(beam, f.x[c], f.y[c], f.z[c], child.reach)
+                             << (c * W);
+        near_children &= (1u << 9) - 1;
+        if constexpr (Count) {  // as flake-wide's packet walk counts (wide_packet.h)
+            const auto rays_here = static_cast<unsigned>(__builtin_popcount(active));
+            const auto tested = static_cast<unsigned>(__builtin_popcount(near_children));
+            ++counts->packet_nodes;
+            counts->nodes += rays_here;
+            counts->sphere_tests += tested * rays_here;
+            counts->bound_tests += 9 + (inner ? tested * rays_here : 0);
+        }
 
         const Ints<W> on = (lane_bit & active) != zero_u;
         const Floats<W> radius_sq = splat<W>(child.radius_sq),
                         bound_sq = splat<W>(child.bound_sq);
         const int base = top;
-        for (int j = 0; j < 9; ++j) {
+        for (unsigned near = near_children; near; near &= near - 1) {
+            const int j = __builtin_ctz(near);
             const glm::vec3 c(f.x[j / W][j % W], f.y[j / W][j % W], f.z[j / W][j % W]);
             const LaneProjection<W> p = project_lanes<W>(ox, oy, oz, dx, dy, dz, splat<W>(c.x),
                                                          splat<W>(c.y), splat<W>(c.z));

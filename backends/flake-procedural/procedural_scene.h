@@ -27,17 +27,14 @@ struct ProceduralDepth {
     float bound_sq;    ///< squared padded subtree bound (core/flake_bounds.h); 0 for leaves
     SphereId id_step;  ///< subtree size: pre-order ids of siblings differ by this
     double inverse_radius;  ///< 1.0 / double(radius), as to_double_hit() computes it
+    float reach;            ///< the bound's radius, or the sphere's for leaves (packet_beam.h)
 };
-
-/// Lanes of the ring tables: the 9 children.
-inline constexpr int kRingLanes = 9;
 
 struct ProceduralScene {
     int level = 0;
     glm::dvec3 root_axis{0.0};  ///< flake_root_axis(); the root's centre is the origin
     std::array<ProceduralDepth, kMaxProceduralLevel> depths{};
-    /// The generator's ring tables (detail::ring_angles()), aligned for the lane loads.
-    alignas(64) double ring_sin[kRingLanes], ring_cos[kRingLanes], ring_lift[kRingLanes];
+    detail::RingTables ring;  ///< the generator's ring tables, aligned for the lane loads
     WalkRule rule = WalkRule::kAuto;
     int in_flight = 4;  ///< single rays stepped in turn: 1, 2, 4 or 8 (WalkOptions)
 };

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "backends/common/family_lanes.h"
 #include "backends/common/ray_lanes.h"
 #include "backends/common/sphere_lanes.h"
 #include "backends/flake-procedural/procedural_scene.h"
@@ -18,19 +19,6 @@
 namespace sphereflake::procedural::SPHEREFLAKE_ISA_NS {
 
 using namespace sphereflake::SPHEREFLAKE_ISA_NS;
-
-/// Registers of doubles that place children 0-7 (1 with AVX-512, 2 with AVX2, 4 with SSE2);
-/// child 8 is placed on its own, since a register for it alone costs a whole register's
-/// square root and division (measured: the divider bounds this walk).
-inline constexpr int kDoubleChunks = 8 / kDoubleWidth;
-
-/// The 9 children of the node a walk is inside at one depth, placed in double: what each
-/// child needs to place its own children (its centre and axis), structure of arrays.
-struct PlacedFamily {
-    alignas(64) double cx[9], cy[9], cz[9];  ///< the generator's centres
-    double ax[9], ay[9], az[9];  ///< and axes (each child's direction from its parent)
-    SphereId first_id;           ///< child 0's pre-order id; child j's is first + j * step
-};
 
 /// Float registers that hold a family's 9 centres: 1 with AVX-512, 2 with AVX2, 3 with SSE2.
 inline constexpr int kFloatChunks = (9 + kWidth - 1) / kWidth;
@@ -56,35 +44,19 @@ inline Floats<kWidth> join_halves(HalfFloats lo, HalfFloats hi) {
 }
 
 /// Places the children of the node at `center` with `axis` `distance` from it, in double
-/// lanes with the generator's arithmetic (core/flake_ring.h), and rounds them to float.
-[[gnu::always_inline]] inline void place_family(const ProceduralScene& s,
-                                                const glm::dvec3& center,
-                                                const glm::dvec3& axis, double distance,
-                                                PlacedFamily& placed, FloatFamily& rounded) {
-    const detail::RingFrame frame = detail::ring_frame(axis);
+/// lanes with the generator's arithmetic (family_lanes.h), and rounds them to float.
+[[gnu::always_inline]] inline void place_rounded_family(const ProceduralScene& s,
+                                                        const glm::dvec3& center,
+                                                        const glm::dvec3& axis, double distance,
+                                                        PlacedFamily& placed,
+                                                        FloatFamily& rounded) {
     HalfFloats fx[2 * kFloatChunks] = {}, fy[2 * kFloatChunks] = {}, fz[2 * kFloatChunks] = {};
-    for (int c = 0; c < kDoubleChunks; ++c) {
-        Doubles x, y, z;
-        detail::child_direction_lanes(
-            axis, frame, chunk<Doubles>(s.ring_lift, c), chunk<Doubles>(s.ring_sin, c),
-            chunk<Doubles>(s.ring_cos, c), [](Doubles v) { return sqrt_lanes(v); }, x, y, z);
-        const Doubles cx = detail::child_center_lanes(center.x, x, distance),
-                      cy = detail::child_center_lanes(center.y, y, distance),
-                      cz = detail::child_center_lanes(center.z, z, distance);
-        put_chunk(placed.cx, c, cx), put_chunk(placed.cy, c, cy), put_chunk(placed.cz, c, cz);
-        put_chunk(placed.ax, c, x), put_chunk(placed.ay, c, y), put_chunk(placed.az, c, z);
-        fx[c] = __builtin_convertvector(cx, HalfFloats);
-        fy[c] = __builtin_convertvector(cy, HalfFloats);
-        fz[c] = __builtin_convertvector(cz, HalfFloats);
-    }
-    double x, y, z;
-    detail::child_direction_lanes(
-        axis, frame, s.ring_lift[8], s.ring_sin[8], s.ring_cos[8],
-        [](double v) { return std::sqrt(v); }, x, y, z);
-    placed.ax[8] = x, placed.ay[8] = y, placed.az[8] = z;
-    placed.cx[8] = detail::child_center_lanes(center.x, x, distance);
-    placed.cy[8] = detail::child_center_lanes(center.y, y, distance);
-    placed.cz[8] = detail::child_center_lanes(center.z, z, distance);
+    place_family(s.ring, center, axis, distance, placed,
+                 [&](int c, Doubles cx, Doubles cy, Doubles cz) {
+                     fx[c] = __builtin_convertvector(cx, HalfFloats);
+                     fy[c] = __builtin_convertvector(cy, HalfFloats);
+                     fz[c] = __builtin_convertvector(cz, HalfFloats);
+                 });
     fx[kDoubleChunks][0] = static_cast<float>(placed.cx[8]);
     fy[kDoubleChunks][0] = static_cast<float>(placed.cy[8]);
     fz[kDoubleChunks][0] = static_cast<float>(placed.cz[8]);
@@ -107,10 +79,10 @@ inline Floats<kWidth> join_halves(HalfFloats lo, HalfFloats hi) {
     PlacedFamily& placed = families[parent_depth + 1];
     placed.first_id =
         from.first_id + j * s.depths[static_cast<std::size_t>(parent_depth)].id_step + 1;
-    place_family(s, glm::dvec3(from.cx[j], from.cy[j], from.cz[j]),
-                 glm::dvec3(from.ax[j], from.ay[j], from.az[j]),
-                 s.depths[static_cast<std::size_t>(parent_depth + 1)].distance, placed,
-                 rounded);
+    place_rounded_family(s, glm::dvec3(from.cx[j], from.cy[j], from.cz[j]),
+                         glm::dvec3(from.ax[j], from.ay[j], from.az[j]),
+                         s.depths[static_cast<std::size_t>(parent_depth + 1)].distance, placed,
+                         rounded);
     return placed;
 }
 

@@ -55,18 +55,8 @@ BuildStats FlakeWide::build_structure(int level) {
     // Uninitialised, pre-faulted pages (core/large_array.h): the generator writes every lane.
     families_ = LargeArray<wide::Family>(s.family_count);
     wide::Family* families = families_.data();
-    generate_flake(layout, [&](const FlakeNode& n) {
-        const glm::vec3 c(n.center);
-        if (n.depth == 0) {
-            s.root_center = c;
-            return;
-        }
-        // Breadth-first node k (k >= 1) is lane (k - 1) % 9 of family (k - 1) / 9.
-        const std::uint64_t slot = n.breadth_index - 1;
-        wide::Family& f = families[slot / 9];
-        const std::size_t lane = slot % 9;
-        f.x[lane] = c.x, f.y[lane] = c.y, f.z[lane] = c.z;
-    });
+    s.root_center = glm::vec3(0.0f);  // the generator's root sits at the origin
+    kernels_.build(layout, families);
     s.families = families;
     return {0, estimate_bytes(level), s.family_count, layout.sphere_count()};
 }

@@ -51,6 +51,8 @@ struct WideKernels {
     void (*intersect)(const WideScene&, std::span<const Ray>, std::span<Hit>);
     void (*occluded)(const WideScene&, std::span<const Ray>, std::span<std::uint8_t>);
     void (*count)(const WideScene&, std::span<const Ray>, bool any_hit, TraversalCounts&);
+    /// Writes every family of the flake (family_count(level) of them).
+    void (*build)(const FlakeLayout&, Family* families);
 };
 
 WideKernels wide_kernels_sse2();

@@ -96,11 +96,13 @@ void count(const WideScene& s, std::span<const Ray> rays, bool any_hit, Traversa
         trace_groups<false, true>(s, rays, ignore, &c);
 }
 }  // namespace
+
+void build_families(const FlakeLayout& layout, Family* families);  // wide_build.cpp
 }  // namespace SPHEREFLAKE_ISA_NS
 
 WideKernels SPHEREFLAKE_KERNELS() {
     return {&SPHEREFLAKE_ISA_NS::intersect, &SPHEREFLAKE_ISA_NS::occluded,
-            &SPHEREFLAKE_ISA_NS::count};
+            &SPHEREFLAKE_ISA_NS::count, &SPHEREFLAKE_ISA_NS::build_families};
 }
 
 }  // namespace sphereflake::wide

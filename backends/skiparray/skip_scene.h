@@ -42,6 +42,8 @@ struct SkipKernels {
     void (*intersect)(const SkipScene&, std::span<const Ray>, std::span<Hit>);
     void (*occluded)(const SkipScene&, std::span<const Ray>, std::span<std::uint8_t>);
     void (*count)(const SkipScene&, std::span<const Ray>, bool any_hit, TraversalCounts&);
+    /// Writes every node of the flake (flake_sphere_count(level) of them).
+    void (*build)(const FlakeLayout&, SkipNode* nodes);
 };
 
 SkipKernels skip_kernels_sse2();

@@ -141,11 +141,12 @@ void count(const SkipScene& s, std::span<const Ray> rays, bool any_hit, Traversa
 }
 
 }  // namespace
+void build_nodes(const FlakeLayout& layout, SkipNode* nodes);  // skip_build.cpp
 }  // namespace SPHEREFLAKE_ISA_NS
 
 SkipKernels SPHEREFLAKE_KERNELS() {
     return {&SPHEREFLAKE_ISA_NS::intersect, &SPHEREFLAKE_ISA_NS::occluded,
-            &SPHEREFLAKE_ISA_NS::count};
+            &SPHEREFLAKE_ISA_NS::count, &SPHEREFLAKE_ISA_NS::build_nodes};
 }
 
 }  // namespace sphereflake::skip

@@ -49,9 +49,7 @@ BuildStats SkipArray::build_structure(int level) {
     const std::uint64_t count = layout.sphere_count();
     nodes_ = LargeArray<SkipNode>(count);  // uninitialised: the generator writes every slot
     SkipNode* nodes = nodes_.data();
-    generate_flake(layout, [&](const FlakeNode& n) {
-        nodes[n.index] = SkipNode{glm::vec3(n.center), static_cast<std::uint32_t>(n.depth)};
-    });
+    kernels_.build(layout, nodes);
     scene_.nodes = nodes;
     scene_.count = count;
     return {0, estimate_bytes(level), count, count};
