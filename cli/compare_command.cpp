@@ -242,9 +242,18 @@ void print_heatmap_gaps(const CompareOptions& o, const std::vector<Row>& rows) {
 }  // namespace
 
 int run_compare(CompareOptions& o) {
-    finish_render_options(o.render);
+    // Not finish_render_options(): render's --backend (flake-wide by default) is not one of
+    // compare's, and must not refuse a level that only others take (12: flake-procedural).
+    finish_view_options(o.render);
     const std::vector<std::string> specs = chosen_backends(o);
-    if (specs.empty()) throw UsageError("--backends: no backend can take this level");
+    if (specs.empty()) {
+        int deepest = 0;
+        for (const BackendInfo& info : backend_registry())
+            deepest = std::max(deepest, info.max_level);
+        throw UsageError("--level: no backend takes level " + std::to_string(o.render.level) +
+                         " at this size on this machine (the deepest any takes is " +
+                         std::to_string(deepest) + ")");
+    }
 
     // Every file the run may write is checked, and its temporary created, before anything
     // is built; all are renamed into place only after the last backend was compared.

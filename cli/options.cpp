@@ -145,8 +145,12 @@ void add_tolerance_options(CLI::App& command, Tolerance& t) {
         ->check(finite_number_in(0.0, 1e30));
 }
 
-void finish_render_options(RenderOptions& o) {
+void finish_view_options(RenderOptions& o) {
     parse_size(o.size, o.view);
+}
+
+void finish_render_options(RenderOptions& o) {
+    finish_view_options(o);
     const BackendInfo* backend = find_backend(o.backend);
     if (const std::string error = level_error(*backend, o.backend, o.level); !error.empty())
         throw UsageError("--level: " + error);

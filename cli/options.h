@@ -46,6 +46,9 @@ void add_render_options(CLI::App& command, RenderOptions& options);
 
 /// Checks what CLI11 cannot check alone and fills `options.view`; throws UsageError.
 void finish_render_options(RenderOptions& options);
+/// The part of finish_render_options() that does not concern --backend, --heatmap or -o:
+/// what `compare` needs, which checks each of its own backends against the level instead.
+void finish_view_options(RenderOptions& options);
 
 /// True for a name ending in .png (either case).
 bool ends_with_png(const std::string& path);

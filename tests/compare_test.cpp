@@ -80,6 +80,22 @@ TEST_F(CompareCli, DiffExitCodesFollowTheThresholds) {
     EXPECT_TRUE(fs::exists(dir_ / "d.png"));
 }
 
+// By default compare takes every backend that holds the level: at level 12 only the
+// procedural layout, with no other backend's limit in the way; past every limit, a clear
+// error.
+TEST_F(CompareCli, CompareAtALevelOnlyOneBackendTakes) {
+    const test::CliRun deep = test::run_cli(
+        dir_, {"compare", "--level", "12", "--size", "16", "--spp", "1", "--json", "t.json"});
+    ASSERT_EQ(deep.exit_code, 0) << deep.err;
+    const auto table = nlohmann::json::parse(test::read_text(dir_ / "t.json"));
+    ASSERT_EQ(table["backends"].size(), 1u);
+    EXPECT_EQ(table["reference"], "flake-procedural");
+    const test::CliRun past = test::run_cli(dir_, {"compare", "--level", "16", "--size", "16"});
+    EXPECT_EQ(past.exit_code, 2);
+    EXPECT_NE(past.err.find("no backend takes level 16"), std::string::npos) << past.err;
+    EXPECT_NE(past.err.find("deepest any takes is 15"), std::string::npos) << past.err;
+}
+
 TEST_F(CompareCli, CompareWritesPicturesTableAndJson) {
     const test::CliRun run =
         test::run_cli(dir_, {"compare", "--level", "4", "--size", "64", "--backends",
