@@ -64,7 +64,7 @@ TEST(Camera, PrimaryRaysAreUnitAndStartAtTheEye) {
 TEST(Camera, RowOfRaysIsBitIdenticalToOneAtATime) {
     for (const View view : {View{64, 32, 4}, View{7, 19, 1}, View{33, 5, 16}}) {
         const Camera camera(view);
-        for (const auto [row, column0, column1] :
+        for (const auto& [row, column0, column1] :
              {std::tuple{0, 0, view.width}, std::tuple{view.height - 1, 3, 4},
               std::tuple{view.height / 2, 1, view.width}}) {
             std::vector<Ray> rays(static_cast<std::size_t>(column1 - column0) * view.spp);

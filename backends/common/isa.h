@@ -28,4 +28,19 @@ std::string supported_isa_names();
 /// values for an unknown name, and for one this CPU lacks.
 Isa parse_isa(std::string_view name);
 
+/// The entry point of `isa`'s variant among a layout's three (isa_variants.cmake's
+/// SPHEREFLAKE_KERNELS of each), called.
+template <typename Kernels>
+Kernels pick_variant(Isa isa, Kernels (*sse2)(), Kernels (*avx2)(), Kernels (*avx512)()) {
+    switch (isa) {
+        case Isa::kAvx512:
+            return avx512();
+        case Isa::kAvx2:
+            return avx2();
+        case Isa::kSse2:
+            break;
+    }
+    return sse2();
+}
+
 }  // namespace sphereflake

@@ -8,15 +8,9 @@ namespace sphereflake {
 namespace {
 
 procedural::ProceduralKernels kernels_for(Isa isa) {
-    switch (isa) {
-        case Isa::kAvx512:
-            return procedural::procedural_kernels_avx512();
-        case Isa::kAvx2:
-            return procedural::procedural_kernels_avx2();
-        case Isa::kSse2:
-            break;
-    }
-    return procedural::procedural_kernels_sse2();
+    return pick_variant(isa, &procedural::procedural_kernels_sse2,
+                        &procedural::procedural_kernels_avx2,
+                        &procedural::procedural_kernels_avx512);
 }
 
 }  // namespace

@@ -10,6 +10,8 @@
 #include <cstdint>
 
 #include "backends/common/family_lanes.h"
+#include "backends/common/family_visit.h"
+#include "backends/common/interleave.h"
 #include "backends/common/ray_lanes.h"
 #include "backends/common/sphere_lanes.h"
 #include "backends/flake-procedural/procedural_scene.h"
@@ -105,22 +107,6 @@ struct StackEntry {
 /// Deep enough for 9 pending children at every depth of the deepest flake.
 inline constexpr int kStackSize = 9 * kMaxProceduralLevel + 1;
 
-/// Pushes `e` into the pending part [base, top) kept sorted farthest first.
-inline void push_sorted(StackEntry* stack, int base, int& top, const StackEntry& e) {
-    int i = top++;
-    while (i > base && stack[i - 1].along < e.along) {
-        stack[i] = stack[i - 1];
-        --i;
-    }
-    stack[i] = e;
-}
-
-/// Accepts a hit when it is nearer, or as near with a lower id (the order backends promise);
-/// t == tfar before any hit is outside the segment.
-inline bool better(float t, SphereId id, float closest, const Found& found) {
-    return t < closest || (t == closest && found.id != kNoSphere && id < found.id);
-}
-
 /// One ray's walk, a family at a time, so that several rays can be kept in flight (as
 /// flake-wide's, wide_single.h: the core overlaps the dependent chains of rays in turn).
 ///
@@ -131,7 +117,6 @@ inline bool better(float t, SphereId id, float closest, const Found& found) {
 template <bool AnyHit, bool Count>
 struct SingleWalker {
     static constexpr int W = kWidth;
-    static constexpr int kChunks = kFloatChunks;
 
     FloatRay r;
     SphereId ignore;  ///< the ray's ignored sphere, all 64 bits of it
@@ -191,52 +176,25 @@ struct SingleWalker {
             counts->sphere_tests += 9;
             if (inner) counts->bound_tests += 9;
         }
-        const Floats<W> ox = splat<W>(r.origin.x), oy = splat<W>(r.origin.y),
-                        oz = splat<W>(r.origin.z), dx = splat<W>(r.direction.x),
-                        dy = splat<W>(r.direction.y), dz = splat<W>(r.direction.z),
-                        tnear = splat<W>(r.tnear);
-        const Floats<W> radius_sq = splat<W>(child.radius_sq);
-        LaneProjection<W> proj[kChunks];
-        for (int c = 0; c < kChunks; ++c) {
-            const int lanes = std::min(W, 9 - c * W);
-            proj[c] = project_lanes<W>(ox, oy, oz, dx, dy, dz, f.x[c], f.y[c], f.z[c]);
-            const unsigned valid = (1u << lanes) - 1;
-            unsigned candidates =
-                cmp_bits<Cmp::kGe, W>(radius_sq - proj[c].miss_sq, splat<W>(0.0f)) & valid;
-            if (!candidates) continue;
-            const Floats<W> t = sphere_t_lanes<W>(proj[c], radius_sq, tnear);
-            candidates &=
-                cmp_bits<Cmp::kGt, W>(t, tnear) & cmp_bits<Cmp::kLe, W>(t, splat<W>(closest));
-            while (candidates) {
-                const int l = __builtin_ctz(candidates);
-                candidates &= candidates - 1;
-                const int j = c * W + l;
-                const SphereId id = placed.first_id + SphereId(j) * child.id_step;
-                if (id == ignore || !better(t[l], id, closest, found)) continue;
-                closest = t[l];
-                found = Found{t[l], id, glm::vec3(f.x[c][l], f.y[c][l], f.z[c][l]), depth};
-                if constexpr (AnyHit) {
-                    top = 0;
-                    return;
-                }
-            }
-        }
-        if (!inner) return;
-        const Floats<W> bound_sq = splat<W>(child.bound_sq);
         const int base = top;
-        for (int c = 0; c < kChunks; ++c) {
-            const int lanes = std::min(W, 9 - c * W);
-            const unsigned valid = (1u << lanes) - 1;
-            const Floats<W> disc = bound_sq - proj[c].miss_sq;
-            unsigned meets =
-                segment_meets_ball_bits<W>(proj[c], disc, tnear, splat<W>(closest)) & valid;
-            while (meets) {
-                const int l = __builtin_ctz(meets);
-                meets &= meets - 1;
-                push_sorted(stack, base, top,
-                            StackEntry{proj[c].along[l], disc[l], depth, c * W + l});
-            }
-        }
+        const bool ended = visit_family<W>(
+            r, child.radius_sq, child.bound_sq, inner, closest,
+            [&](int c, Floats<W>& x, Floats<W>& y, Floats<W>& z) {
+                x = f.x[c], y = f.y[c], z = f.z[c];
+            },
+            [&](int j, float t) {
+                const SphereId id = placed.first_id + SphereId(j) * child.id_step;
+                if (id == ignore || !better(t, id, closest, found)) return false;
+                closest = t;
+                found = Found{
+                    t, id, glm::vec3(f.x[j / W][j % W], f.y[j / W][j % W], f.z[j / W][j % W]),
+                    depth};
+                return AnyHit;
+            },
+            [&](int j, float along, float disc) {
+                push_sorted(stack, base, top, StackEntry{along, disc, depth, j});
+            });
+        if (ended) top = 0;
     }
 };
 
@@ -245,34 +203,18 @@ struct SingleWalker {
 template <bool AnyHit, bool Count, int kInFlight, typename Done>
 void walk_interleaved(const ProceduralScene& s, const FloatRay* rays, const SphereId* ignore,
                       int n, TraversalCounts* counts, Done&& done) {
-    SingleWalker<AnyHit, Count> w[kInFlight];
-    int ray_of[kInFlight];
-    int next = 0, running = 0;
-    // Gives walker i the next ray that touches a family; rays that touch none finish at once.
-    const auto refill = [&](int i) {
-        ray_of[i] = -1;
-        while (next < n) {
-            w[i].start(s, rays[next], ignore[next]);
-            if (!w[i].done()) {
-                ray_of[i] = next++;
-                ++running;
-                return;
-            }
-            done(next, w[i].found);
-            ++next;
-        }
-    };
-    for (int i = 0; i < kInFlight; ++i) refill(i);
-    while (running > 0) {
-        for (int i = 0; i < kInFlight; ++i) {
-            if (ray_of[i] < 0) continue;
-            w[i].step(s, counts);
-            if (!w[i].done()) continue;
-            done(ray_of[i], w[i].found);
-            --running;
-            refill(i);
-        }
-    }
+    using Walker = SingleWalker<AnyHit, Count>;
+    Walker w[kInFlight];
+    walk_in_turn<kInFlight>(
+        w, n,
+        [&](Walker& walker, int k) {
+            walker.start(s, rays[k], ignore[k]);
+            if (!walker.done()) return true;
+            done(k, walker.found);
+            return false;
+        },
+        [&](Walker& walker) { walker.step(s, counts); },
+        [&](int k, const Walker& walker) { done(k, walker.found); });
 }
 
 }  // namespace sphereflake::procedural::SPHEREFLAKE_ISA_NS

@@ -10,15 +10,8 @@ std::uint64_t family_count(int level) {
 }
 
 wide::WideKernels kernels_for(Isa isa) {
-    switch (isa) {
-        case Isa::kAvx512:
-            return wide::wide_kernels_avx512();
-        case Isa::kAvx2:
-            return wide::wide_kernels_avx2();
-        case Isa::kSse2:
-            break;
-    }
-    return wide::wide_kernels_sse2();
+    return pick_variant(isa, &wide::wide_kernels_sse2, &wide::wide_kernels_avx2,
+                        &wide::wide_kernels_avx512);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cstdint>
 
+#include "backends/common/family_visit.h"
+#include "backends/common/interleave.h"
 #include "backends/common/sphere_lanes.h"
 #include "backends/flake-wide/wide_scene.h"
 #include "core/float_ray.h"
@@ -43,29 +45,12 @@ inline glm::vec3 found_center(const WideScene& s, const Found& f) {
     return {fam.x[f.lane], fam.y[f.lane], fam.z[f.lane]};
 }
 
-/// Pushes `e` into the pending part [base, top) kept sorted farthest first.
-inline void push_sorted(StackEntry* stack, int base, int& top, const StackEntry& e) {
-    int i = top++;
-    while (i > base && stack[i - 1].along < e.along) {
-        stack[i] = stack[i - 1];
-        --i;
-    }
-    stack[i] = e;
-}
-
-/// Accepts a hit when it is nearer, or as near with a lower id (the order backends promise);
-/// t == tfar before any hit is outside the segment.
-inline bool better(float t, std::uint32_t id, float closest, const Found& found) {
-    return t < closest || (t == closest && found.id != kNoStoredSphere && id < found.id);
-}
-
 /// One ray's walk, a family at a time, so that several rays can be kept in flight: a lone
 /// ray's walk is one chain of dependent loads and tests, and the core overlaps the chains of
 /// rays stepped in turn.
 template <bool AnyHit, bool Count>
 struct SingleWalker {
     static constexpr int W = kWidth;
-    static constexpr int kChunks = (9 + W - 1) / W;
 
     FloatRay r;
     float closest;
@@ -124,10 +109,6 @@ struct SingleWalker {
             if (!(to_far > 0 && to_far * to_far > e.disc)) break;
             if (top == 0) return;
         }
-        const Floats<W> ox = splat<W>(r.origin.x), oy = splat<W>(r.origin.y),
-                        oz = splat<W>(r.origin.z), dx = splat<W>(r.direction.x),
-                        dy = splat<W>(r.direction.y), dz = splat<W>(r.direction.z),
-                        tnear = splat<W>(r.tnear);
         const Family& fam = s.families[e.family];
         const WideDepth& child = s.depths[static_cast<std::size_t>(e.depth) + 1];
         const bool inner = e.depth + 2 < s.level;
@@ -136,55 +117,32 @@ struct SingleWalker {
             counts->sphere_tests += 9;
             if (inner) counts->bound_tests += 9;
         }
-        const Floats<W> radius_sq = splat<W>(child.radius_sq);
-        LaneProjection<W> proj[kChunks];
-        for (int c = 0; c < kChunks; ++c) {
-            const int lanes = std::min(W, 9 - c * W);
-            proj[c] = project_lanes<W>(
-                ox, oy, oz, dx, dy, dz, load_first<W>(fam.x + c * W, lanes),
-                load_first<W>(fam.y + c * W, lanes), load_first<W>(fam.z + c * W, lanes));
-            const unsigned valid = (1u << lanes) - 1;
-            unsigned candidates =
-                cmp_bits<Cmp::kGe, W>(radius_sq - proj[c].miss_sq, splat<W>(0.0f)) & valid;
-            if (!candidates) continue;
-            const Floats<W> t = sphere_t_lanes<W>(proj[c], radius_sq, tnear);
-            candidates &=
-                cmp_bits<Cmp::kGt, W>(t, tnear) & cmp_bits<Cmp::kLe, W>(t, splat<W>(closest));
-            while (candidates) {
-                const int l = __builtin_ctz(candidates);
-                candidates &= candidates - 1;
-                const int j = c * W + l;
+        const int base = top;
+        const bool ended = visit_family<W>(
+            r, child.radius_sq, child.bound_sq, inner, closest,
+            [&](int c, Floats<W>& x, Floats<W>& y, Floats<W>& z) {
+                const int lanes = std::min(W, 9 - c * W);
+                x = load_first<W>(fam.x + c * W, lanes),
+                y = load_first<W>(fam.y + c * W, lanes),
+                z = load_first<W>(fam.z + c * W, lanes);
+            },
+            [&](int j, float t) {
                 const std::uint32_t id =
                     e.id + 1 + static_cast<std::uint32_t>(j) * child.id_step;
-                if (id == r.ignore_sphere || !better(t[l], id, closest, found)) continue;
-                closest = t[l];
-                found = Found{t[l], id, e.family, j, e.depth + 1};
-                if constexpr (AnyHit) {
-                    top = 0;
-                    return;
-                }
-            }
-        }
-        if (!inner) return;
-        const Floats<W> bound_sq = splat<W>(child.bound_sq);
-        const int base = top;
-        for (int c = 0; c < kChunks; ++c) {
-            const int lanes = std::min(W, 9 - c * W);
-            const unsigned valid = (1u << lanes) - 1;
-            const Floats<W> disc = bound_sq - proj[c].miss_sq;
-            unsigned meets =
-                (segment_meets_ball_bits<W>(proj[c], disc, tnear, splat<W>(closest))) & valid;
-            while (meets) {
-                const int l = __builtin_ctz(meets);
-                meets &= meets - 1;
-                const auto j = static_cast<std::uint32_t>(c * W + l);
-                const std::uint32_t family = 9 * e.family + 1 + j;
+                if (id == r.ignore_sphere || !better(t, id, closest, found)) return false;
+                closest = t;
+                found = Found{t, id, e.family, j, e.depth + 1};
+                return AnyHit;
+            },
+            [&](int j, float along, float disc) {
+                const std::uint32_t family = 9 * e.family + 1 + static_cast<std::uint32_t>(j);
                 __builtin_prefetch(&s.families[family]);
                 push_sorted(stack, base, top,
-                            StackEntry{proj[c].along[l], disc[l], family,
-                                       e.id + 1 + j * child.id_step, e.depth + 1});
-            }
-        }
+                            StackEntry{along, disc, family,
+                                       e.id + 1 + static_cast<std::uint32_t>(j) * child.id_step,
+                                       e.depth + 1});
+            });
+        if (ended) top = 0;
     }
 };
 
@@ -193,38 +151,22 @@ struct SingleWalker {
 template <bool AnyHit, bool Count, int kInFlight, typename Start, typename Done>
 void walk_interleaved(const WideScene& s, const FloatRay* rays, int n, const Start& g,
                       TraversalCounts* counts, Done&& done) {
-    SingleWalker<AnyHit, Count> w[kInFlight];
-    int ray_of[kInFlight];
-    int next = 0, running = 0;
-    // Gives walker i the next ray with families left; rays without finish at once.
-    const auto refill = [&](int i) {
-        ray_of[i] = -1;
-        for (; next < n; ++next) {
-            if (g.finished >> next & 1u) {
-                done(next, g.found[next]);
-                continue;
+    using Walker = SingleWalker<AnyHit, Count>;
+    Walker w[kInFlight];
+    walk_in_turn<kInFlight>(
+        w, n,
+        [&](Walker& walker, int k) {
+            if (g.finished >> k & 1u) {
+                done(k, g.found[k]);
+                return false;
             }
-            w[i].resume(s, rays[next], g, next);
-            if (w[i].done()) {  // the group's visits left it nothing
-                done(next, w[i].found);
-                continue;
-            }
-            ray_of[i] = next++;
-            ++running;
-            return;
-        }
-    };
-    for (int i = 0; i < kInFlight; ++i) refill(i);
-    while (running > 0) {
-        for (int i = 0; i < kInFlight; ++i) {
-            if (ray_of[i] < 0) continue;
-            w[i].step(s, counts);
-            if (!w[i].done()) continue;
-            done(ray_of[i], w[i].found);
-            --running;
-            refill(i);
-        }
-    }
+            walker.resume(s, rays[k], g, k);
+            if (!walker.done()) return true;
+            done(k, walker.found);  // the group's visits left it nothing
+            return false;
+        },
+        [&](Walker& walker) { walker.step(s, counts); },
+        [&](int k, const Walker& walker) { done(k, walker.found); });
 }
 
 }  // namespace sphereflake::wide::SPHEREFLAKE_ISA_NS

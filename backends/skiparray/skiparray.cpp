@@ -8,15 +8,8 @@ namespace sphereflake {
 namespace {
 
 skip::SkipKernels kernels_for(Isa isa) {
-    switch (isa) {
-        case Isa::kAvx512:
-            return skip::skip_kernels_avx512();
-        case Isa::kAvx2:
-            return skip::skip_kernels_avx2();
-        case Isa::kSse2:
-            break;
-    }
-    return skip::skip_kernels_sse2();
+    return pick_variant(isa, &skip::skip_kernels_sse2, &skip::skip_kernels_avx2,
+                        &skip::skip_kernels_avx512);
 }
 
 }  // namespace
