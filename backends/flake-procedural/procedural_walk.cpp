@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "backends/common/group_queries.h"
 #include "backends/common/ray_coherence.h"
 #include "backends/common/ray_lanes.h"
 #include "backends/flake-procedural/procedural_packet.h"
@@ -62,36 +63,27 @@ void trace_groups(const ProceduralScene& s, std::span<const Ray> rays, Result&& 
     }
 }
 
+/// trace_groups() for the shared batch queries (common/group_queries.h).
+struct Walk {
+    const ProceduralScene& s;
+    template <bool AnyHit, bool Count, typename Result>
+    void groups(std::span<const Ray> rays, Result&& result, TraversalCounts* counts) const {
+        trace_groups<AnyHit, Count>(s, rays, result, counts);
+    }
+};
+
 void intersect(const ProceduralScene& s, std::span<const Ray> rays, std::span<Hit> hits) {
-    trace_groups<false, false>(
-        s, rays,
-        [&](std::size_t k0, const RayLanes<W>& lanes, const FloatRayLanes<W>& frays,
-            const FoundLanes<W, SphereId>& found) {
-            write_double_hits<W>(lanes, frays, found, hits.data() + k0);
-        },
-        nullptr);
+    intersect_groups<W, SphereId>(Walk{s}, rays, hits);
 }
 
 void occluded(const ProceduralScene& s, std::span<const Ray> rays,
               std::span<std::uint8_t> blocked) {
-    trace_groups<true, false>(
-        s, rays,
-        [&](std::size_t k0, const RayLanes<W>&, const FloatRayLanes<W>& frays,
-            const FoundLanes<W, SphereId>& found) {
-            for (int l = 0; l < frays.n; ++l) blocked[k0 + l] = found.id[l] != kNoSphere;
-        },
-        nullptr);
+    occluded_groups<W, SphereId>(Walk{s}, rays, blocked);
 }
 
 void count(const ProceduralScene& s, std::span<const Ray> rays, bool any_hit,
            TraversalCounts& c) {
-    c.rays += rays.size();
-    const auto ignore = [](std::size_t, const RayLanes<W>&, const FloatRayLanes<W>&,
-                           const FoundLanes<W, SphereId>&) {};
-    if (any_hit)
-        trace_groups<true, true>(s, rays, ignore, &c);
-    else
-        trace_groups<false, true>(s, rays, ignore, &c);
+    count_groups<W, SphereId>(Walk{s}, rays, any_hit, c);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "backends/common/group_queries.h"
 #include "backends/common/ray_coherence.h"
 #include "backends/flake-wide/wide_group_start.h"
 #include "backends/flake-wide/wide_packet.h"
@@ -66,35 +67,27 @@ void trace_groups(const WideScene& s, std::span<const Ray> rays, Result&& result
     }
 }
 
+/// trace_groups() for the shared batch queries (common/group_queries.h).
+struct Walk {
+    const WideScene& s;
+    template <bool AnyHit, bool Count, typename Result>
+    void groups(std::span<const Ray> rays, Result&& result, TraversalCounts* counts) const {
+        trace_groups<AnyHit, Count>(s, rays, result, counts);
+    }
+};
+
 void intersect(const WideScene& s, std::span<const Ray> rays, std::span<Hit> hits) {
-    trace_groups<false, false>(
-        s, rays,
-        [&](std::size_t k0, const RayLanes<W>& lanes, const FloatRayLanes<W>& frays,
-            const FoundLanes<W>& found) {
-            write_double_hits<W>(lanes, frays, found, hits.data() + k0);
-        },
-        nullptr);
+    intersect_groups<W, StoredSphereId>(Walk{s}, rays, hits);
 }
 
 void occluded(const WideScene& s, std::span<const Ray> rays, std::span<std::uint8_t> blocked) {
-    trace_groups<true, false>(
-        s, rays,
-        [&](std::size_t k0, const RayLanes<W>&, const FloatRayLanes<W>& frays,
-            const FoundLanes<W>& found) {
-            for (int l = 0; l < frays.n; ++l) blocked[k0 + l] = found.id[l] != kNoStoredSphere;
-        },
-        nullptr);
+    occluded_groups<W, StoredSphereId>(Walk{s}, rays, blocked);
 }
 
 void count(const WideScene& s, std::span<const Ray> rays, bool any_hit, TraversalCounts& c) {
-    c.rays += rays.size();
-    const auto ignore = [](std::size_t, const RayLanes<W>&, const FloatRayLanes<W>&,
-                           const FoundLanes<W>&) {};
-    if (any_hit)
-        trace_groups<true, true>(s, rays, ignore, &c);
-    else
-        trace_groups<false, true>(s, rays, ignore, &c);
+    count_groups<W, StoredSphereId>(Walk{s}, rays, any_hit, c);
 }
+
 }  // namespace
 
 void build_families(const FlakeLayout& layout, Family* families);  // wide_build.cpp
