@@ -51,4 +51,20 @@ void count_groups(const Walk& walk, std::span<const Ray> rays, bool any_hit,
         walk.template groups<false, true>(rays, nothing, &counts);
 }
 
+/// The three as the functions a layout's kernel table holds; `Walk{scene}` makes the walk.
+template <int W, typename Id, typename Scene, typename Walk>
+struct GroupQueries {
+    static void intersect(const Scene& s, std::span<const Ray> rays, std::span<Hit> hits) {
+        intersect_groups<W, Id>(Walk{s}, rays, hits);
+    }
+    static void occluded(const Scene& s, std::span<const Ray> rays,
+                         std::span<std::uint8_t> blocked) {
+        occluded_groups<W, Id>(Walk{s}, rays, blocked);
+    }
+    static void count(const Scene& s, std::span<const Ray> rays, bool any_hit,
+                      TraversalCounts& counts) {
+        count_groups<W, Id>(Walk{s}, rays, any_hit, counts);
+    }
+};
+
 }  // namespace sphereflake::SPHEREFLAKE_ISA_NS

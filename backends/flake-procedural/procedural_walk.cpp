@@ -15,83 +15,66 @@ namespace {
 
 constexpr int W = kWidth;
 
-/// Converts `rays` group by group (one packet's worth, in lanes), walks each group as a
-/// packet or ray by ray as the scene's rule says, and calls result(k0, ray lanes, float ray
-/// lanes, found) once per group.
-template <bool AnyHit, bool Count, typename Result>
-void trace_groups(const ProceduralScene& s, std::span<const Ray> rays, Result&& result,
-                  TraversalCounts* counts) {
-    for (std::size_t k0 = 0; k0 < rays.size(); k0 += W) {
-        const int n = static_cast<int>(std::min<std::size_t>(W, rays.size() - k0));
-        UInts<W> ignore32;  // the stored layouts' narrowed ids: this walk reads all 64 bits
-        const RayLanes<W> lanes = load_rays<W>(rays.data() + k0, n, ignore32);
-        const FloatRayLanes<W> frays = to_float_rays<W>(lanes, ignore32, n, kFlakeSceneBall);
-        SphereId ignore[W];
-        for (int l = 0; l < n; ++l) ignore[l] = rays[k0 + l].ignore_sphere;
-        FoundLanes<W, SphereId> found;
-        const bool packet = s.rule == WalkRule::kPacket ||
-                            (s.rule == WalkRule::kAuto && n > 1 && coherent<W>(frays));
-        if (packet) {
-            const PacketFound<W> f = walk_packet<AnyHit, Count>(s, frays, ignore, counts);
-            for (int l = 0; l < n; ++l) {
-                found.t[l] = f.t[l];
-                found.id[l] = f.id[l];
-                if constexpr (!AnyHit && !Count) {
-                    if (f.id[l] == kNoSphere) continue;
-                    found.set_sphere(l, f.center[l],
-                                     s.depths[static_cast<std::size_t>(f.depth[l])]);
-                }
-            }
-            result(k0, lanes, frays, found);
-            continue;
-        }
-        FloatRay single[W];
-        for (int l = 0; l < n; ++l) single[l] = frays.ray(l);
-        const auto done = [&](int l, const Found& f) {
-            found.t[l] = f.t;
-            found.id[l] = f.id;
-            if constexpr (!AnyHit && !Count) {
-                if (f.id == kNoSphere) return;
-                found.set_sphere(l, f.center, s.depths[static_cast<std::size_t>(f.depth)]);
-            }
-        };
-        with_in_flight(s.in_flight, [&](auto flight) {
-            walk_interleaved<AnyHit, Count, decltype(flight)::value>(s, single, ignore, n,
-                                                                     counts, done);
-        });
-        result(k0, lanes, frays, found);
-    }
-}
-
-/// trace_groups() for the shared batch queries (common/group_queries.h).
+/// The walk of one scene: groups() converts `rays` group by group (one packet's worth, in
+/// lanes), walks each group as a packet or ray by ray as the scene's rule says, and calls
+/// result(k0, ray lanes, float ray lanes, found) once per group.
 struct Walk {
     const ProceduralScene& s;
+
     template <bool AnyHit, bool Count, typename Result>
     void groups(std::span<const Ray> rays, Result&& result, TraversalCounts* counts) const {
-        trace_groups<AnyHit, Count>(s, rays, result, counts);
+        for (std::size_t k0 = 0; k0 < rays.size(); k0 += W) {
+            const int n = static_cast<int>(std::min<std::size_t>(W, rays.size() - k0));
+            UInts<W> ignore32;  // the stored layouts' narrowed ids: this walk reads all 64 bits
+            const RayLanes<W> lanes = load_rays<W>(rays.data() + k0, n, ignore32);
+            const FloatRayLanes<W> frays =
+                to_float_rays<W>(lanes, ignore32, n, kFlakeSceneBall);
+            SphereId ignore[W];
+            for (int l = 0; l < n; ++l) ignore[l] = rays[k0 + l].ignore_sphere;
+            FoundLanes<W, SphereId> found;
+            const bool packet = s.rule == WalkRule::kPacket ||
+                                (s.rule == WalkRule::kAuto && n > 1 && coherent<W>(frays));
+            if (packet) {
+                const PacketFound<W> f = walk_packet<AnyHit, Count>(s, frays, ignore, counts);
+                for (int l = 0; l < n; ++l) {
+                    found.t[l] = f.t[l];
+                    found.id[l] = f.id[l];
+                    if constexpr (!AnyHit && !Count) {
+                        if (f.id[l] == kNoSphere) continue;
+                        found.set_sphere(l, f.center[l],
+                                         s.depths[static_cast<std::size_t>(f.depth[l])]);
+                    }
+                }
+                result(k0, lanes, frays, found);
+                continue;
+            }
+            FloatRay single[W];
+            for (int l = 0; l < n; ++l) single[l] = frays.ray(l);
+            const auto done = [&](int l, const Found& f) {
+                found.t[l] = f.t;
+                found.id[l] = f.id;
+                if constexpr (!AnyHit && !Count) {
+                    if (f.id == kNoSphere) return;
+                    found.set_sphere(l, f.center, s.depths[static_cast<std::size_t>(f.depth)]);
+                }
+            };
+            with_in_flight(s.in_flight, [&](auto flight) {
+                walk_interleaved<AnyHit, Count, decltype(flight)::value>(s, single, ignore, n,
+                                                                         counts, done);
+            });
+            result(k0, lanes, frays, found);
+        }
     }
 };
 
-void intersect(const ProceduralScene& s, std::span<const Ray> rays, std::span<Hit> hits) {
-    intersect_groups<W, SphereId>(Walk{s}, rays, hits);
-}
-
-void occluded(const ProceduralScene& s, std::span<const Ray> rays,
-              std::span<std::uint8_t> blocked) {
-    occluded_groups<W, SphereId>(Walk{s}, rays, blocked);
-}
-
-void count(const ProceduralScene& s, std::span<const Ray> rays, bool any_hit,
-           TraversalCounts& c) {
-    count_groups<W, SphereId>(Walk{s}, rays, any_hit, c);
-}
+using Queries = GroupQueries<W, SphereId, ProceduralScene, Walk>;
 
 }  // namespace
 }  // namespace SPHEREFLAKE_ISA_NS
 
 ProceduralKernels SPHEREFLAKE_KERNELS() {
-    return {&SPHEREFLAKE_ISA_NS::intersect, &SPHEREFLAKE_ISA_NS::occluded,
-            &SPHEREFLAKE_ISA_NS::count};
+    return {&SPHEREFLAKE_ISA_NS::Queries::intersect, &SPHEREFLAKE_ISA_NS::Queries::occluded,
+            &SPHEREFLAKE_ISA_NS::Queries::count};
 }
 
 }  // namespace sphereflake::procedural
