@@ -8,6 +8,7 @@
 
 #include <algorithm>
 
+#include "backends/common/family_visit.h"
 #include "backends/common/ray_lanes.h"
 
 namespace sphereflake::SPHEREFLAKE_ISA_NS {
@@ -19,16 +20,15 @@ namespace sphereflake::SPHEREFLAKE_ISA_NS {
 /// parameter t of its closest approach (|t| <= |c - o_i|), |(o_i + t d_i) - (o + t d)| <=
 /// |o_i - o| + |t| |d_i - d|. So a family's children beyond it can be skipped for the whole
 /// packet, tested a register of centres at a time, where every ray would have tested each.
-template <int W>
 struct PacketBeam {
     float ox, oy, oz, dx, dy, dz;
     float origin_gap, direction_gap;  ///< maxima over the traced rays, rounded up
 };
 
 template <int W>
-inline PacketBeam<W> packet_beam(const FloatRayLanes<W>& r, Ints<W> traced) {
+inline PacketBeam packet_beam(const FloatRayLanes<W>& r, Ints<W> traced) {
     const int l = __builtin_ctz(r.traceable);
-    PacketBeam<W> beam{r.ox[l], r.oy[l], r.oz[l], r.dx[l], r.dy[l], r.dz[l], 0.0f, 0.0f};
+    PacketBeam beam{r.ox[l], r.oy[l], r.oz[l], r.dx[l], r.dy[l], r.dz[l], 0.0f, 0.0f};
     const auto gap = [&](Floats<W> x, Floats<W> y, Floats<W> z, float x0, float y0, float z0) {
         const Floats<W> ax = x - splat<W>(x0), ay = y - splat<W>(y0), az = z - splat<W>(z0);
         const Floats<W> g = sqrt_lanes<W>(ax * ax + ay * ay + az * az);
@@ -49,7 +49,7 @@ inline PacketBeam<W> packet_beam(const FloatRayLanes<W>& r, Ints<W> traced) {
 /// of the rays' own tests (a few ulps of those distances, about 1e-6 of them) many times;
 /// tests/conformance_test.cpp's grazing bundles catch a margin 1e-5 too tight.
 template <int W>
-inline unsigned beam_meets_lanes(const PacketBeam<W>& beam, Floats<W> cx, Floats<W> cy,
+inline unsigned beam_meets_lanes(const PacketBeam& beam, Floats<W> cx, Floats<W> cy,
                                  Floats<W> cz, float reach) {
     const Floats<W> fx = cx - splat<W>(beam.ox), fy = cy - splat<W>(beam.oy),
                     fz = cz - splat<W>(beam.oz);
@@ -64,6 +64,19 @@ inline unsigned beam_meets_lanes(const PacketBeam<W>& beam, Floats<W> cx, Floats
                               far * splat<W>(beam.direction_gap + 1e-4f) +
                               splat<W>(1e-4f * reach);
     return cmp_bits<Cmp::kLe, W>(miss_sq, allowed * allowed);
+}
+
+/// Bit j: some ray of the beam may pass within `reach` of child j of a family whose centres
+/// `centres(c, x, y, z)` gives a register at a time (as visit_family() takes them).
+template <int W, typename Centres>
+inline unsigned beam_meets_family(const PacketBeam& beam, Centres&& centres, float reach) {
+    unsigned bits = 0;
+    for (int c = 0; c < kFamilyChunks<W>; ++c) {
+        Floats<W> x, y, z;
+        centres(c, x, y, z);
+        bits |= beam_meets_lanes<W>(beam, x, y, z, reach) << (c * W);
+    }
+    return bits & ((1u << 9) - 1);  // lanes past child 8 hold no child
 }
 
 }  // namespace sphereflake::SPHEREFLAKE_ISA_NS

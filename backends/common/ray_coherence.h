@@ -7,6 +7,7 @@
 // flake-wide and flake-procedural. Per-ISA code.
 
 #include "backends/common/ray_lanes.h"
+#include "backends/common/walk_options.h"
 
 namespace sphereflake::SPHEREFLAKE_ISA_NS {
 
@@ -30,6 +31,14 @@ inline bool coherent(const FloatRayLanes<W>& r) {
                            cmp_bits<Cmp::kGt, W>(apart_sq, splat<W>(kPacketMaxOriginDistance *
                                                                     kPacketMaxOriginDistance));
     return (apart & r.traceable) == 0;
+}
+
+/// Whether a group walks as a packet under the layout's walk option: always (`packet`),
+/// never (`single`), or, by default (`auto`), when it has more than one ray and they are
+/// coherent().
+template <int W>
+inline bool walks_as_packet(WalkRule rule, const FloatRayLanes<W>& r) {
+    return rule == WalkRule::kPacket || (rule == WalkRule::kAuto && r.n > 1 && coherent<W>(r));
 }
 
 }  // namespace sphereflake::SPHEREFLAKE_ISA_NS

@@ -92,7 +92,7 @@ PacketFound<W> walk_packet(const ProceduralScene& s, const FloatRayLanes<W>& r,
     families[0].cx[0] = families[0].cy[0] = families[0].cz[0] = 0.0;
     families[0].ax[0] = s.root_axis.x, families[0].ay[0] = s.root_axis.y;
     families[0].az[0] = s.root_axis.z, families[0].first_id = 0;
-    const PacketBeam<W> beam = packet_beam<W>(r, traced);
+    const PacketBeam beam = packet_beam<W>(r, traced);
     PacketEntry<W> stack[kStackSize];
     int top = 0;
     stack[top++] = PacketEntry<W>{tnear, splat<W>(INFINITY), live, 0.0f, 0, 0};
@@ -110,11 +110,12 @@ PacketFound<W> walk_packet(const ProceduralScene& s, const FloatRayLanes<W>& r,
         // Place the family once for every ray of the packet.
         FloatFamily f;
         const PlacedFamily& placed = place_child_family(s, families, e.depth, e.lane, f);
-        unsigned near_children = 0;
-        for (int c = 0; c < kFloatChunks; ++c)
-            near_children |= beam_meets_lanes<W>(beam, f.x[c], f.y[c], f.z[c], child.reach)
-                             << (c * W);
-        near_children &= (1u << 9) - 1;
+        const unsigned near_children = beam_meets_family<W>(
+            beam,
+            [&](int c, Floats<W>& x, Floats<W>& y, Floats<W>& z) {
+                x = f.x[c], y = f.y[c], z = f.z[c];
+            },
+            child.reach);
         if constexpr (Count) {  // as flake-wide's packet walk counts (wide_packet.h)
             const auto rays_here = static_cast<unsigned>(__builtin_popcount(active));
             const auto tested = static_cast<unsigned>(__builtin_popcount(near_children));

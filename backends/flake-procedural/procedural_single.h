@@ -23,7 +23,7 @@ namespace sphereflake::procedural::SPHEREFLAKE_ISA_NS {
 using namespace sphereflake::SPHEREFLAKE_ISA_NS;
 
 /// Float registers that hold a family's 9 centres: 1 with AVX-512, 2 with AVX2, 3 with SSE2.
-inline constexpr int kFloatChunks = (9 + kWidth - 1) / kWidth;
+inline constexpr int kFloatChunks = kFamilyChunks<kWidth>;
 static_assert(kWidth == 2 * kDoubleWidth, "a float register holds two of doubles");
 
 /// The 9 float centres of a placed family, as the stored layouts round them, in the float

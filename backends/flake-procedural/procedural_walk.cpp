@@ -32,8 +32,7 @@ struct Walk {
             SphereId ignore[W];
             for (int l = 0; l < n; ++l) ignore[l] = rays[k0 + l].ignore_sphere;
             FoundLanes<W, SphereId> found;
-            const bool packet = s.rule == WalkRule::kPacket ||
-                                (s.rule == WalkRule::kAuto && n > 1 && coherent<W>(frays));
+            const bool packet = walks_as_packet<W>(s.rule, frays);
             if (packet) {
                 const PacketFound<W> f = walk_packet<AnyHit, Count>(s, frays, ignore, counts);
                 for (int l = 0; l < n; ++l) {

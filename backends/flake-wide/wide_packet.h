@@ -5,7 +5,6 @@
 // keeps the entry distance of every ray that met its bound; when it is popped, rays whose
 // closest hit is already nearer drop out. Per-ISA code.
 
-#include <algorithm>
 #include <cstdint>
 
 #include "backends/common/packet_beam.h"
@@ -37,21 +36,6 @@ struct PacketFound {
     Floats<W> cx, cy, cz;
     UInts<W> depth;  ///< the sphere's depth
 };
-
-/// Bit j: some ray of the beam may pass within `reach` of child j of `fam`.
-template <int W>
-inline unsigned beam_meets_children(const PacketBeam<W>& beam, const Family& fam, float reach) {
-    constexpr int kChunks = (9 + W - 1) / W;
-    unsigned bits = 0;
-    for (int c = 0; c < kChunks; ++c) {
-        const int count = std::min(W, 9 - c * W);
-        const unsigned near = beam_meets_lanes<W>(beam, load_first<W>(fam.x + c * W, count),
-                                                  load_first<W>(fam.y + c * W, count),
-                                                  load_first<W>(fam.z + c * W, count), reach);
-        bits |= (near & ((1u << count) - 1)) << (c * W);
-    }
-    return bits;
-}
 
 template <bool AnyHit, bool Count, int W = kWidth>
 PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
@@ -100,7 +84,7 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
     }
     if (!live) return found;
 
-    const PacketBeam<W> beam = packet_beam<W>(r, traced);
+    const PacketBeam beam = packet_beam<W>(r, traced);
     PacketEntry<W> stack[kStackSize];
     int top = 0;
     stack[top++] = PacketEntry<W>{tnear, splat<W>(INFINITY), live, 0.0f, 0, 0, 0};
@@ -118,7 +102,12 @@ PacketFound<W> walk_packet(const WideScene& s, const FloatRayLanes<W>& r,
         const Family& fam = s.families[family];
         const WideDepth& child = s.depths[static_cast<std::size_t>(depth)];
         const bool inner = depth + 1 < s.level;
-        const unsigned near_children = beam_meets_children<W>(beam, fam, child.reach);
+        const unsigned near_children = beam_meets_family<W>(
+            beam,
+            [&](int c, Floats<W>& x, Floats<W>& y, Floats<W>& z) {
+                stored_centres<W>(fam, c, x, y, z);
+            },
+            child.reach);
         if constexpr (Count) {
             // Each ray tests the children the beam comes near (once for the whole packet,
             // counted as one bound test per child and packet), not all nine.

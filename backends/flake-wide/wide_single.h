@@ -45,6 +45,15 @@ inline glm::vec3 found_center(const WideScene& s, const Found& f) {
     return {fam.x[f.lane], fam.y[f.lane], fam.z[f.lane]};
 }
 
+/// Register c of a stored family's 9 centres, as visit_family() and beam_meets_family()
+/// take them (lanes past child 8 are zeros; nothing past the family is read).
+template <int W>
+inline void stored_centres(const Family& fam, int c, Floats<W>& x, Floats<W>& y, Floats<W>& z) {
+    const int lanes = std::min(W, 9 - c * W);
+    x = load_first<W>(fam.x + c * W, lanes), y = load_first<W>(fam.y + c * W, lanes),
+    z = load_first<W>(fam.z + c * W, lanes);
+}
+
 /// One ray's walk, a family at a time, so that several rays can be kept in flight: a lone
 /// ray's walk is one chain of dependent loads and tests, and the core overlaps the chains of
 /// rays stepped in turn.
@@ -121,10 +130,7 @@ struct SingleWalker {
         const bool ended = visit_family<W>(
             r, child.radius_sq, child.bound_sq, inner, closest,
             [&](int c, Floats<W>& x, Floats<W>& y, Floats<W>& z) {
-                const int lanes = std::min(W, 9 - c * W);
-                x = load_first<W>(fam.x + c * W, lanes),
-                y = load_first<W>(fam.y + c * W, lanes),
-                z = load_first<W>(fam.z + c * W, lanes);
+                stored_centres<W>(fam, c, x, y, z);
             },
             [&](int j, float t) {
                 const std::uint32_t id =

@@ -29,8 +29,7 @@ struct Walk {
             UInts<W> ignore;
             const RayLanes<W> lanes = load_rays<W>(rays.data() + k0, n, ignore);
             const FloatRayLanes<W> frays = to_float_rays<W>(lanes, ignore, n, kFlakeSceneBall);
-            const bool packet = s.rule == WalkRule::kPacket ||
-                                (s.rule == WalkRule::kAuto && n > 1 && coherent<W>(frays));
+            const bool packet = walks_as_packet<W>(s.rule, frays);
             FoundLanes<W> found;
             if (packet) {
                 const PacketFound<W> f = walk_packet<AnyHit, Count>(s, frays, counts);
