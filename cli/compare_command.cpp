@@ -125,12 +125,15 @@ void print_tolerance_line(const CompareOptions& o, const std::vector<Row>& rows)
 }
 
 void print_table(const std::vector<Row>& rows) {
-    std::printf("%-28s %8s %8s %8s %8s %6s %10s %8s %8s %6s %12s %s\n", "backend", "build s",
-                "render s", "Mrays/s", "MiB", "B/sph", "differing", "% over T", "max diff",
-                "PSNR", "tolerance", "result");
+    // The first column as wide as the longest spec, so that long option lists stay aligned.
+    int width = 7;
+    for (const Row& r : rows) width = std::max(width, static_cast<int>(r.backend.size()));
+    std::printf("%-*s %8s %8s %8s %8s %6s %10s %8s %8s %6s %12s %s\n", width, "backend",
+                "build s", "render s", "Mrays/s", "MiB", "B/sph", "differing", "% over T",
+                "max diff", "PSNR", "tolerance", "result");
     for (const Row& r : rows)
-        std::printf("%-28s %8.3f %8.3f %8.2f %8.1f %6.1f %10llu %8.4f %8.4f %6s %12s %s\n",
-                    r.backend.c_str(), r.build.build_seconds, r.render.render_seconds,
+        std::printf("%-*s %8.3f %8.3f %8.2f %8.1f %6.1f %10llu %8.4f %8.4f %6s %12s %s\n",
+                    width, r.backend.c_str(), r.build.build_seconds, r.render.render_seconds,
                     r.render.mrays_per_second(), double(r.build.memory_bytes) / (1 << 20),
                     double(r.build.memory_bytes) / double(r.build.sphere_count),
                     static_cast<unsigned long long>(r.difference.differing),
@@ -158,8 +161,9 @@ nlohmann::ordered_json table_json(const CompareOptions& o, const std::vector<Row
             {"max_difference", r.difference.max_difference},
             {"mean_error", r.difference.mean_error},
             {"rms_error", r.difference.rms_error},
-            {"psnr", std::isinf(r.difference.psnr) ? nlohmann::json(nullptr)
-                                                   : nlohmann::json(r.difference.psnr)},
+            {"non_finite_pixels", r.difference.non_finite},
+            {"psnr", std::isfinite(r.difference.psnr) ? nlohmann::json(r.difference.psnr)
+                                                      : nlohmann::json(nullptr)},
             {"tolerance",
              {{"fail", r.tolerance.fail},
               {"fail_percent", r.tolerance.fail_percent},
@@ -244,7 +248,6 @@ void print_heatmap_gaps(const CompareOptions& o, const std::vector<Row>& rows) {
 int run_compare(CompareOptions& o) {
     // Not finish_render_options(): render's --backend (flake-wide by default) is not one of
     // compare's, and must not refuse a level that only others take (12: flake-procedural).
-    finish_view_options(o.render);
     const std::vector<std::string> specs = chosen_backends(o);
     if (specs.empty()) {
         int deepest = 0;

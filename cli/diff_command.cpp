@@ -19,19 +19,28 @@ std::string channels(int n) {
 void print_result(const DiffOptions& o, const ImageDifference& d, Verdict verdict) {
     const Tolerance& t = o.tolerance;
     if (d.channels_a != d.channels_b) {
-        std::printf("%s vs %s: %s against %s: FAIL\n", o.a.c_str(), o.b.c_str(),
-                    channels(d.channels_a).c_str(), channels(d.channels_b).c_str());
+        std::printf("%s vs %s: %s against %s: FAIL%s\n", o.a.c_str(), o.b.c_str(),
+                    channels(d.channels_a).c_str(), channels(d.channels_b).c_str(),
+                    o.difference.empty() ? "" : " (no difference picture: -o not written)");
         return;
     }
+    std::string non_finite;
+    if (d.non_finite)
+        non_finite = ", " + std::to_string(d.non_finite) +
+                     " of them NaN or infinite (first at (" + std::to_string(d.non_finite_x) +
+                     ", " + std::to_string(d.non_finite_y) +
+                     ")), the statistics are over the rest";
+    const std::string psnr = d.non_finite ? "" : ", PSNR " + format_psnr(d.psnr) + " dB";
     std::printf(
-        "%s vs %s: %llu of %llu pixels differ, %.4f%% over %s (%s%% allowed); mean %.6f, RMS "
-        "%.6f, PSNR %s dB, max %.4f at (%d, %d) channel %s",
+        "%s vs %s: %llu of %llu pixels differ%s, %.4f%% over %s (%s%% allowed); mean %.6f, "
+        "RMS %.6f%s, max %.4f at (%d, %d) channel %s",
         o.a.c_str(), o.b.c_str(), static_cast<unsigned long long>(d.differing),
-        static_cast<unsigned long long>(d.pixels), d.failing_percent(),
+        static_cast<unsigned long long>(d.pixels), non_finite.c_str(), d.failing_percent(),
         format_number(t.fail).c_str(), format_number(t.fail_percent).c_str(), d.mean_error,
-        d.rms_error, format_psnr(d.psnr).c_str(), d.max_difference, d.max_x, d.max_y,
-        d.max_channel.c_str());
-    if (verdict == Verdict::kWarning)
+        d.rms_error, psnr.c_str(), d.max_difference, d.max_x, d.max_y, d.max_channel.c_str());
+    if (d.non_finite)
+        std::printf(": FAIL (NaN or infinite pixels never pass)\n");
+    else if (verdict == Verdict::kWarning)
         std::printf(": WARNING (%.4f%% over %s, %s%% allowed)\n", d.warning_percent(),
                     format_number(t.warn).c_str(), format_number(t.warn_percent).c_str());
     else if (verdict == Verdict::kFail && d.max_difference > t.hard_fail)

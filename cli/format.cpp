@@ -27,6 +27,7 @@ std::string format_bytes(std::uint64_t bytes) {
 
 std::string format_psnr(double psnr) {
     if (std::isinf(psnr)) return "inf";
+    if (std::isnan(psnr)) return "n/a";
     char text[32];
     std::snprintf(text, sizeof text, "%.1f", psnr);
     return text;

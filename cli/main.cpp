@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
+#include "cli/standard_streams.h"
 #include "core/atomic_file.h"
 #include "core/blas_threads.h"
 #include "core/temporary_registry.h"
@@ -22,11 +23,37 @@ int fail(int code, const std::string& message) {
     return code;
 }
 
+/// "sphereflake render --help" for the subcommand that was being read, else "sphereflake
+/// --help".
+std::string help_command(const CLI::App& app) {
+    for (const CLI::App* command : app.get_subcommands())
+        if (command->parsed()) return "sphereflake " + command->get_name() + " --help";
+    return "sphereflake --help";
+}
+
+/// Runs the chosen command; each failure becomes one line and its exit code.
+template <typename Command>
+int run_command(const Command& command) {
+    try {
+        return command();
+    } catch (const UsageError& e) {
+        return fail(kExitUsage, e.what());
+    } catch (const sphereflake::OutputTargetError& e) {
+        return fail(kExitUsage, e.what());
+    } catch (const RuntimeFailure& e) {
+        return fail(kExitRuntime, e.what());
+    } catch (const std::bad_alloc&) {
+        return fail(kExitRuntime, "out of memory");
+    } catch (const std::exception& e) {
+        return fail(kExitRuntime, e.what());
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     sphereflake::stop_idle_blas_threads();  // they would take a core from the render
-    sphereflake::remove_temporaries_on_signals();
+    sphereflake::handle_stop_signals();
     CLI::App app("sphereflake " SPHEREFLAKE_VERSION
                  ": render the classic sphereflake with interchangeable backends",
                  "sphereflake");
@@ -41,20 +68,26 @@ int main(int argc, char** argv) {
     CLI::App* compare_cmd = app.add_subcommand(
         "compare", "Render one view with several backends; compare pixels and speed");
     add_view_options(*compare_cmd, compare.render);
-    compare_cmd->add_option("--backends", compare.backends,
-                            "Comma-separated backend keys (default: all that fit)");
-    compare_cmd->add_option("--backend", compare.specs,
-                            "A backend with options, KEY[:options]; repeatable, after "
-                            "--backends");
+    compare_cmd
+        ->add_option("--backends", compare.backends,
+                     "Comma-separated backend keys (default: all that fit)")
+        ->check(non_empty());
+    compare_cmd
+        ->add_option("--backend", compare.specs,
+                     "A backend with options, KEY[:options]; repeatable, after --backends")
+        ->check(non_empty());
     compare_cmd->add_option("--out-dir", compare.out_dir, "Folder for pictures and differences")
+        ->check(non_empty())
         ->capture_default_str();
     add_tolerance_options(*compare_cmd, compare.tolerance);
-    compare_cmd->add_option("--json", compare.json_path, "Also write the table as JSON");
+    compare_cmd->add_option("--json", compare.json_path, "Also write the table as JSON")
+        ->check(non_empty());
     compare_cmd->add_flag("--quiet", compare.quiet, "Print no table");
-    compare_cmd->add_option("--heatmap", compare.heatmap,
-                            std::string("Also a cost picture per backend (") +
-                                sphereflake::kCostKinds +
-                                "), all on one colour scale, into --out-dir");
+    compare_cmd
+        ->add_option("--heatmap", compare.heatmap,
+                     std::string("Also a cost picture per backend (") +
+                         sphereflake::kCostKinds + "), all on one colour scale, into --out-dir")
+        ->check(non_empty());
 
     DiffOptions diff;
     CLI::App* diff_cmd =
@@ -62,8 +95,10 @@ int main(int argc, char** argv) {
     diff_cmd->add_option("A", diff.a, "First image (e.g. the golden one)")->required();
     diff_cmd->add_option("B", diff.b, "Second image")->required();
     add_tolerance_options(*diff_cmd, diff.tolerance);
-    diff_cmd->add_option("-o,--output", diff.difference,
-                         "Write the difference: .exr float, .png/.tif false colour");
+    diff_cmd
+        ->add_option("-o,--output", diff.difference,
+                     "Write the difference: .exr float, .png/.tif false colour")
+        ->check(non_empty());
     diff_cmd->add_flag("--od", diff.only_if_different,
                        "Write -o only when the images differ (idiff's --od)");
 
@@ -77,33 +112,28 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
+        return with_streams_checked(app.exit(e));
     } catch (const CLI::CallForAllHelp& e) {
-        return app.exit(e);
+        return with_streams_checked(app.exit(e));
     } catch (const CLI::CallForVersion& e) {
-        return app.exit(e);
+        return with_streams_checked(app.exit(e));
     } catch (const CLI::ParseError& e) {
-        return fail(kExitUsage, std::string(e.what()) + " (see 'sphereflake --help')");
+        return with_streams_checked(
+            fail(kExitUsage, std::string(e.what()) + " (see '" + help_command(app) + "')"));
     }
 
     compare.tolerance_given =
         compare_cmd->count("--fail") > 0 || compare_cmd->count("--fail-percent") > 0;
-    try {
+    const int code = run_command([&] {
         if (render_cmd->parsed()) return run_render(render);
         if (compare_cmd->parsed()) return run_compare(compare);
         if (diff_cmd->parsed()) return run_diff(diff);
         if (backends_cmd->parsed()) return run_backends();
         if (info_cmd->parsed()) return run_info(info_level);
-    } catch (const UsageError& e) {
-        return fail(kExitUsage, e.what());
-    } catch (const sphereflake::OutputTargetError& e) {
-        return fail(kExitUsage, e.what());
-    } catch (const RuntimeFailure& e) {
-        return fail(kExitRuntime, e.what());
-    } catch (const std::bad_alloc&) {
-        return fail(kExitRuntime, "out of memory");
-    } catch (const std::exception& e) {
-        return fail(kExitRuntime, e.what());
-    }
-    return kExitUsage;
+        return kExitUsage;
+    });
+    if (const int signal_number = sphereflake::deferred_stop_signal())
+        std::cerr << "sphereflake: signal " << signal_number
+                  << " arrived while the outputs were renamed into place; they are complete\n";
+    return with_streams_checked(code);
 }

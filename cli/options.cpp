@@ -1,83 +1,91 @@
 #include "cli/options.h"
 
-#include <charconv>
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
+#include <cstdint>
 #include <optional>
 
 #include "backends/registry.h"
 #include "cli/exit_codes.h"
+#include "cli/format.h"
+#include "core/decimal.h"
 #include "core/flake.h"
 
 namespace sphereflake::cli {
 namespace {
 
-/// The whole string as a decimal integer, or nothing: no sign games, spaces or trailers.
-std::optional<long long> whole_number(const std::string& text) {
-    long long value = 0;
-    const char* end = text.data() + text.size();
-    const auto [stop, error] = std::from_chars(text.data(), end, value);
-    if (text.empty() || error != std::errc() || stop != end) return std::nullopt;
-    return value;
+std::string quoted(const std::string& text) {
+    return "'" + text + "'";
 }
 
-/// A CLI11 check that accepts whole numbers in [low, high]; its message says what is allowed.
-CLI::Validator whole_number_in(long long low, long long high, const std::string& extra = "") {
-    return CLI::Validator(
-        [=](std::string& text) -> std::string {
-            const auto value = whole_number(text);
-            if (value && *value >= low && *value <= high) return "";
-            return "must be a whole number from " + std::to_string(low) + " to " +
-                   std::to_string(high) + extra + ", got '" + text + "'";
-        },
-        "");
+/// Adds `name`, a whole number in [low, high] that `allowed` also accepts, read once by
+/// parse_decimal_whole() and stored in `target`. Its refusal says what is allowed.
+template <typename Int>
+CLI::Option* add_whole_option(CLI::App& command, const std::string& name, Int& target,
+                              long long low, long long high, const std::string& help,
+                              const std::string& what_is_allowed,
+                              bool (*allowed)(long long) = nullptr) {
+    const auto read = [&target, name, low, high, what_is_allowed,
+                       allowed](const std::string& text) {
+        const auto value = parse_decimal_whole(text);
+        const bool fits = value && *value >= static_cast<std::uint64_t>(low) &&
+                          *value <= static_cast<std::uint64_t>(high);
+        if (!fits || (allowed && !allowed(static_cast<long long>(*value))))
+            throw CLI::ValidationError(name,
+                                       "must be " + what_is_allowed + ", got " + quoted(text));
+        target = static_cast<Int>(*value);
+    };
+    return command.add_option_function<std::string>(name, read, help)
+        ->type_name("INT")
+        ->default_str(std::to_string(target));
 }
 
-/// A CLI11 check for a finite decimal number in [low, high]: NaN, infinities and negative
-/// values are refused (CLI11's Range lets NaN through, since every comparison with it is
-/// false).
-CLI::Validator finite_number_in(double low, double high) {
-    return CLI::Validator(
-        [=](std::string& text) -> std::string {
-            char* end = nullptr;
-            const double value = text.empty() ? NAN : std::strtod(text.c_str(), &end);
-            if (end == text.c_str() + text.size() && std::isfinite(value) && value >= low &&
-                value <= high)
-                return "";
-            char range[64];
-            std::snprintf(range, sizeof range, "%g to %g", low, high);
-            return "must be a number from " + std::string(range) + ", got '" + text + "'";
-        },
-        "");
+std::string whole_range(long long low, long long high) {
+    return "a whole decimal number from " + std::to_string(low) + " to " + std::to_string(high);
+}
+
+/// Adds `name`, a finite decimal real in [low, high], read once by parse_decimal_real().
+CLI::Option* add_real_option(CLI::App& command, const std::string& name, double& target,
+                             double low, double high, const std::string& help) {
+    const auto read = [&target, name, low, high](const std::string& text) {
+        const auto value = parse_decimal_real(text);
+        if (!value || *value < low || *value > high)
+            throw CLI::ValidationError(name, "must be a decimal number from " +
+                                                 format_number(low) + " to " +
+                                                 format_number(high) + ", got " + quoted(text));
+        target = *value;
+    };
+    return command.add_option_function<std::string>(name, read, help)->type_name("FLOAT");
 }
 
 }  // namespace
 
+const CLI::Validator& non_empty() {
+    static const CLI::Validator check(
+        [](const std::string& text) -> std::string {
+            return text.empty() ? "must not be empty" : "";
+        },
+        "");
+    return check;
+}
+
 void add_level_option(CLI::App& command, int& level) {
-    command.add_option("--level", level, "Flake levels: (9^N - 1) / 8 spheres")
-        ->check(whole_number_in(1, kMaxCountableLevel))
-        ->capture_default_str();
+    add_whole_option(command, "--level", level, 1, kMaxCountableLevel,
+                     "Flake levels: (9^N - 1) / 8 spheres", whole_range(1, kMaxCountableLevel));
 }
 
 void add_view_options(CLI::App& command, RenderOptions& o) {
     add_level_option(command, o.level);
-    command.add_option("--size", o.size, "Image size: W (square) or WxH, at most 65536")
-        ->capture_default_str();
-    command.add_option("--spp", o.view.spp, "Samples per pixel: 1, 4 (the 2005 grid) or 16")
-        ->check(CLI::Validator(
-            [](std::string& text) -> std::string {
-                const auto value = whole_number(text);
-                if (value && spp_is_supported(static_cast<int>(*value))) return "";
-                return "must be 1, 4 or 16, got '" + text + "'";
-            },
-            ""))
-        ->capture_default_str();
     command
-        .add_option("--threads", o.threads,
-                    "Worker threads; 0 means all cores (more than the cores run as all cores)")
-        ->check(whole_number_in(0, 4096, " (0 = all cores)"))
-        ->capture_default_str();
+        .add_option_function<std::string>(
+            "--size", [&o](const std::string& text) { parse_size(text, o.view); },
+            "Image size: W (square) or WxH, at most 65536")
+        ->type_name("W[xH]")
+        ->default_str(std::to_string(o.view.width));
+    add_whole_option(command, "--spp", o.view.spp, 1, 16,
+                     "Samples per pixel: 1, 4 (the 2005 grid) or 16", "1, 4 or 16",
+                     [](long long spp) { return spp_is_supported(static_cast<int>(spp)); });
+    add_whole_option(command, "--threads", o.threads, 0, 4096,
+                     "Worker threads; 0 means all cores (more than the cores run as all cores)",
+                     whole_range(0, 4096) + " (0 = all cores)");
 }
 
 void add_render_options(CLI::App& command, RenderOptions& o) {
@@ -88,69 +96,60 @@ void add_render_options(CLI::App& command, RenderOptions& o) {
         ->check(CLI::Validator(
             [](std::string& spec) -> std::string { return check_backend_spec(spec); }, ""))
         ->capture_default_str();
-    command.add_option("-o,--output", o.output,
-                       "Image file: .png .pgm .ppm .tif .exr (default flake.png; with "
-                       "--heatmap a .png, default heatmap-KIND.png)");
-    command.add_option("--stats", o.stats_path, "Also write the summary as JSON to this file");
+    command
+        .add_option("-o,--output", o.output,
+                    "Image file: .png .pgm .ppm .tif .exr (default flake.png; with "
+                    "--heatmap a .png, default heatmap-KIND.png)")
+        ->check(non_empty());
+    command.add_option("--stats", o.stats_path, "Also write the summary as JSON to this file")
+        ->check(non_empty());
     command.add_flag("--quiet", o.quiet, "Print nothing after the render");
     command.add_flag("--count", o.count,
                      "Also count the walk's work per ray (nodes, bound and sphere tests) in a "
                      "separate, untimed pass: summary and --stats");
-    command.add_option("--heatmap", o.heatmap,
-                       std::string("Write a cost picture instead of the image: ") + kCostKinds +
-                           " per pixel, false colour with its scale (-o FILE.png) and raw "
-                           "values beside it (FILE.exr)");
+    command
+        .add_option("--heatmap", o.heatmap,
+                    std::string("Write a cost picture instead of the image: ") + kCostKinds +
+                        " per pixel, false colour with its scale (-o FILE.png) and raw "
+                        "values beside it (FILE.exr)")
+        ->check(non_empty());
 }
 
 void parse_size(const std::string& text, View& view) {
     const auto x = text.find('x');
     const std::string w = text.substr(0, x),
                       h = x == std::string::npos ? w : text.substr(x + 1);
-    const auto width = whole_number(w), height = whole_number(h);
-    const auto in_range = [](const std::optional<long long>& v) {
+    const auto width = parse_decimal_whole(w), height = parse_decimal_whole(h);
+    const auto in_range = [](const std::optional<std::uint64_t>& v) {
         return v && *v >= 1 && *v <= kMaxImageSide;
     };
     if (!in_range(width) || !in_range(height))
-        throw UsageError("--size: must be W or WxH with whole numbers from 1 to " +
-                         std::to_string(kMaxImageSide) + ", got '" + text + "'");
+        throw CLI::ValidationError("--size",
+                                   "must be W or WxH with whole decimal numbers from 1 to " +
+                                       std::to_string(kMaxImageSide) + ", got " + quoted(text));
     view.width = static_cast<int>(*width);
     view.height = static_cast<int>(*height);
 }
 
 void add_tolerance_options(CLI::App& command, Tolerance& t) {
-    command
-        .add_option("--fail", t.fail,
+    add_real_option(command, "--fail", t.fail, 0.0, 1.0,
                     "A pixel fails when a channel differs by more than this fraction of "
                     "full scale")
-        ->check(finite_number_in(0.0, 1.0))
-        ->capture_default_str();
-    command
-        .add_option("--fail-percent", t.fail_percent,
+        ->default_str(format_number(t.fail));
+    add_real_option(command, "--fail-percent", t.fail_percent, 0.0, 100.0,
                     "Share of failing pixels allowed, in percent")
-        ->check(finite_number_in(0.0, 100.0))
-        ->capture_default_str();
-    command
-        .add_option("--warn", t.warn,
+        ->default_str(format_number(t.fail_percent));
+    add_real_option(command, "--warn", t.warn, 0.0, 1.0,
                     "A pixel warns when a channel differs by more than this (idiff's tier)")
-        ->check(finite_number_in(0.0, 1.0))
-        ->capture_default_str();
-    command
-        .add_option("--warn-percent", t.warn_percent,
+        ->default_str(format_number(t.warn));
+    add_real_option(command, "--warn-percent", t.warn_percent, 0.0, 100.0,
                     "Share of warning pixels allowed before WARNING, in percent")
-        ->check(finite_number_in(0.0, 100.0))
-        ->capture_default_str();
-    command
-        .add_option("--hard-fail", t.hard_fail,
-                    "Fail when any channel of any pixel differs by more than this")
-        ->check(finite_number_in(0.0, 1e30));
-}
-
-void finish_view_options(RenderOptions& o) {
-    parse_size(o.size, o.view);
+        ->default_str(format_number(t.warn_percent));
+    add_real_option(command, "--hard-fail", t.hard_fail, 0.0, 1e30,
+                    "Fail when any channel of any pixel differs by more than this");
 }
 
 void finish_render_options(RenderOptions& o) {
-    finish_view_options(o);
     const BackendInfo* backend = find_backend(o.backend);
     if (const std::string error = level_error(*backend, o.backend, o.level); !error.empty())
         throw UsageError("--level: " + error);
@@ -169,11 +168,15 @@ void finish_render_options(RenderOptions& o) {
     // The walk's work exists only where the backend counts it (not in Embree).
     const bool needs_counts =
         o.count || (o.heatmap_kind && *o.heatmap_kind != CostKind::kCycles);
-    if (needs_counts && !create_backend(o.backend)->count_traversal({}, false))
-        throw UsageError(std::string(o.count ? "--count" : "--heatmap " + o.heatmap) +
-                         ": backend '" + o.backend +
+    if (needs_counts && !create_backend(o.backend)->count_traversal({}, false)) {
+        if (o.count)
+            throw UsageError("--count: backend '" + o.backend +
+                             "' does not count its walk; the project's layouts do (" +
+                             counting_backend_keys() + ")");
+        throw UsageError("--heatmap " + o.heatmap + ": backend '" + o.backend +
                          "' does not count its walk; the project's layouts do (" +
                          counting_backend_keys() + "); --heatmap cycles works for all");
+    }
 }
 
 bool ends_with_png(const std::string& path) {

@@ -18,7 +18,6 @@ inline constexpr int kMaxImageSide = 65536;
 
 struct RenderOptions {
     int level = 6;
-    std::string size = "1024";
     View view;
     std::string backend = std::string(kDefaultBackend);
     int threads = 0;     ///< 0: all cores
@@ -29,6 +28,9 @@ struct RenderOptions {
     std::string heatmap;  ///< --heatmap KIND: a cost picture instead of the image
     std::optional<CostKind> heatmap_kind;  ///< parsed from `heatmap`
 };
+
+/// A CLI11 check that refuses an empty value: `-o ""` is bad input, not "-o not given".
+const CLI::Validator& non_empty();
 
 /// Adds --level to `command`, bound to `level`, accepting 1 to kMaxCountableLevel (each
 /// backend then names its own limit).
@@ -44,11 +46,9 @@ void add_tolerance_options(CLI::App& command, Tolerance& tolerance);
 /// --count, --heatmap).
 void add_render_options(CLI::App& command, RenderOptions& options);
 
-/// Checks what CLI11 cannot check alone and fills `options.view`; throws UsageError.
+/// Checks what CLI11 cannot check alone (the backend's level limit, --heatmap, -o); throws
+/// UsageError. The view options need nothing more: their callbacks read and check them.
 void finish_render_options(RenderOptions& options);
-/// The part of finish_render_options() that does not concern --backend, --heatmap or -o:
-/// what `compare` needs, which checks each of its own backends against the level instead.
-void finish_view_options(RenderOptions& options);
 
 /// True for a name ending in .png (either case).
 bool ends_with_png(const std::string& path);
@@ -56,7 +56,7 @@ bool ends_with_png(const std::string& path);
 /// "flake-wide, skiparray, ...": the backends that count their walk (--count, --heatmap).
 std::string counting_backend_keys();
 
-/// Parses "W" or "WxH" with both sides in 1..kMaxImageSide; throws UsageError.
+/// Parses "W" or "WxH" with both sides in 1..kMaxImageSide; throws CLI::ValidationError.
 void parse_size(const std::string& text, View& view);
 
 }  // namespace sphereflake::cli

@@ -28,8 +28,9 @@ std::uint64_t peak_rss_bytes() {
     return static_cast<std::uint64_t>(usage.ru_maxrss) * 1024;
 }
 
-nlohmann::ordered_json stats_json(const RenderOptions& o, int threads, const BuildStats& build,
-                                  const RenderStats& render, const std::string& isa) {
+/// What --stats says of every render: the run, the scene and the structure.
+nlohmann::ordered_json run_json(const RenderOptions& o, int threads, const BuildStats& build,
+                                const std::string& isa) {
     return {
         {"backend", o.backend},
         {"isa", isa},
@@ -40,17 +41,29 @@ nlohmann::ordered_json stats_json(const RenderOptions& o, int threads, const Bui
         {"spp", o.view.spp},
         {"threads", threads},
         {"build_seconds", build.build_seconds},
-        {"render_seconds", render.render_seconds},
-        {"primary_rays", render.primary_rays},
-        {"shadow_rays", render.shadow_rays},
-        {"rays", render.rays()},
-        {"mrays_per_second", render.mrays_per_second()},
-        {"memory_bytes", build.memory_bytes},
-        {"bytes_per_sphere", double(build.memory_bytes) / double(build.sphere_count)},
-        {"nodes", build.node_count},
-        {"peak_rss_bytes", peak_rss_bytes()},
-        {"output", o.output},
     };
+}
+
+/// run_json() with the structure's memory and the process's peak, then `output`.
+void add_memory_and_output(nlohmann::ordered_json& stats, const RenderOptions& o,
+                           const BuildStats& build) {
+    stats["memory_bytes"] = build.memory_bytes;
+    stats["bytes_per_sphere"] = double(build.memory_bytes) / double(build.sphere_count);
+    stats["nodes"] = build.node_count;
+    stats["peak_rss_bytes"] = peak_rss_bytes();
+    stats["output"] = o.output;
+}
+
+nlohmann::ordered_json stats_json(const RenderOptions& o, int threads, const BuildStats& build,
+                                  const RenderStats& render, const std::string& isa) {
+    nlohmann::ordered_json stats = run_json(o, threads, build, isa);
+    stats["render_seconds"] = render.render_seconds;
+    stats["primary_rays"] = render.primary_rays;
+    stats["shadow_rays"] = render.shadow_rays;
+    stats["rays"] = render.rays();
+    stats["mrays_per_second"] = render.mrays_per_second();
+    add_memory_and_output(stats, o, build);
+    return stats;
 }
 
 void print_summary(const RenderOptions& o, int threads, const BuildStats& build,
@@ -118,16 +131,15 @@ int run_heatmap(const RenderOptions& o, OutputFiles& files, const Backend& backe
         [&](const std::string& t) { verify_image_file(t, map.width, map.height); });
     const double mean = map.mean();
     if (!o.stats_path.empty()) {
-        const BuildStats& build = backend.stats();
-        const nlohmann::ordered_json stats = {
-            {"backend", o.backend},  {"isa", backend.isa()},
-            {"level", o.level},      {"spheres", build.sphere_count},
-            {"width", o.view.width}, {"height", o.view.height},
-            {"spp", o.view.spp},     {"threads", threads},
-            {"heatmap", o.heatmap},  {"unit", map.unit()},
-            {"max", map.max()},      {"mean", mean},
-            {"output", o.output},    {"raw_values", exr},
-        };
+        // The run and the structure as for a render; the cost picture instead of the timed
+        // render's seconds and rays (the cost pass is not timed as a render).
+        nlohmann::ordered_json stats = run_json(o, threads, backend.stats(), backend.isa());
+        stats["heatmap"] = o.heatmap;
+        stats["unit"] = map.unit();
+        stats["max"] = map.max();
+        stats["mean"] = mean;
+        add_memory_and_output(stats, o, backend.stats());
+        stats["raw_values"] = exr;
         files.write_text(o.stats_path, stats.dump(2) + "\n");
     }
     files.commit();

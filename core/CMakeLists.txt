@@ -2,8 +2,10 @@ add_library(sphereflake_core STATIC
     atomic_file.cpp
     blas_threads.cpp
     captured_stderr.cpp
+    decimal.cpp
     temporary_registry.cpp
     backend.cpp
+    backend_options.cpp
     camera.cpp
     cost_image.cpp
     cost_map.cpp

@@ -1,7 +1,9 @@
 #include "core/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -99,6 +101,49 @@ void write_all(int fd, const std::string& text) {
     }
 }
 
+/// Errors that say the system ran out of something, not that the user named a bad target:
+/// a run that meets them is a failure at run time (exit 3), like a full disk during a write.
+bool is_resource_error(int error) {
+    return error == ENOSPC || error == EDQUOT || error == EIO || error == EMFILE ||
+           error == ENFILE || error == ENOMEM || error == EFBIG;
+}
+
+/// The system's reason why writing `temporary` failed, where it can be told from outside
+/// the library that wrote it (libraries often say only "could not write"): a full disk, a
+/// full inode table, the file size limit. "" when none of them holds.
+std::string system_write_reason(const std::string& temporary) {
+    struct stat st {};
+    const bool exists = ::stat(temporary.c_str(), &st) == 0;
+    rlimit limit{};
+    if (exists && ::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+        static_cast<rlim_t>(st.st_size) + (1 << 20) >= limit.rlim_cur)
+        return reason(EFBIG) + " (the file size limit, ulimit -f, is " +
+               std::to_string(limit.rlim_cur) + " bytes)";
+    struct statvfs fs {};
+    if (::statvfs(directory_of(temporary).c_str(), &fs) == 0) {
+        // Root may still write into the blocks kept back for it.
+        if ((::geteuid() == 0 ? fs.f_bfree : fs.f_bavail) == 0) return reason(ENOSPC);
+        if (fs.f_files > 0 && fs.f_favail == 0) return reason(ENOSPC) + " (no free inodes)";
+    }
+    return "";
+}
+
+/// A library's message about `temporary` in the words of `target`: the user never named the
+/// temporary, and "cannot write 'x': cannot write 'x': ..." says one thing twice.
+std::string in_target_words(std::string message, const std::string& temporary,
+                            const std::string& target) {
+    for (const std::string& name : {temporary, fs::path(temporary).filename().string()})
+        for (std::size_t at = message.find(name); !name.empty() && at != std::string::npos;
+             at = message.find(name, at + target.size()))
+            message.replace(at, name.size(), target);
+    for (const std::string& echo : {"cannot write " + in_quotes(target) + ": ",
+                                    "Could not open " + in_quotes(target) + ": ",
+                                    "Could not open \"" + target + "\"", target + ": "})
+        if (message.rfind(echo, 0) == 0 && message.size() > echo.size())
+            message.erase(0, echo.size());
+    return message;
+}
+
 }  // namespace
 
 std::string output_target_problem(const std::string& path) {
@@ -178,9 +223,12 @@ void OutputFiles::add(const std::string& flag, const std::string& path) {
     if (fd < 0) {
         const int error = errno;
         forget_temporary(e.slot);
-        throw OutputTargetError(flag + ": cannot write " + in_quotes(path) +
-                                ": cannot create a file in " + in_quotes(directory_of(path)) +
-                                ": " + reason(error));
+        const std::string message = flag + ": cannot write " + in_quotes(path) +
+                                    ": cannot create a file in " +
+                                    in_quotes(directory_of(path)) + ": " + reason(error) +
+                                    (error == ENOSPC ? " (no space or no free inodes)" : "");
+        if (is_resource_error(error)) throw OutputWriteError(message);
+        throw OutputTargetError(message);
     }
     ::close(fd);
     entries_.push_back(std::move(e));
@@ -200,7 +248,10 @@ void OutputFiles::write(const std::string& path, const Writer& write, const Writ
             throw std::runtime_error("nothing was written (is the disk full?)");
         if (verify) verify(e.temporary);
     } catch (const std::exception& ex) {
-        throw OutputWriteError("cannot write " + in_quotes(path) + ": " + ex.what());
+        const std::string system = system_write_reason(e.temporary);
+        throw OutputWriteError(
+            "cannot write " + in_quotes(path) + ": " +
+            (system.empty() ? in_target_words(ex.what(), e.temporary, path) : system));
     }
     e.written = true;
 }
@@ -227,6 +278,9 @@ void OutputFiles::write_text(const std::string& path, const std::string& text) {
 }
 
 void OutputFiles::commit() {
+    // From here on a stop signal no longer removes the temporaries: it waits until every
+    // rename is done (or undone), so that its exit code never hides replaced files.
+    defer_stop_signals();
     // Each existing target keeps a second name (a hard link) until every rename succeeded,
     // so that a rename failing half-way (a target turned into a directory meanwhile, an I/O
     // error) can put back the files already replaced.

@@ -6,6 +6,7 @@
 namespace sphereflake {
 
 std::uint8_t Image::to_8bit(double mean) {
+    if (std::isnan(mean)) return 0;  // a cast of NaN is undefined; comparisons flag it
     return static_cast<std::uint8_t>(std::clamp(std::floor(256.0 * mean), 0.0, 255.0));
 }
 

@@ -15,7 +15,7 @@ struct Image {
     Image() = default;
     Image(int w, int h) : width(w), height(h), mean(static_cast<std::size_t>(w) * h, 0.0) {}
 
-    /// floor(256 * mean) clamped to [0, 255]: linear, no gamma, as in 2005.
+    /// floor(256 * mean) clamped to [0, 255]: linear, no gamma, as in 2005 (NaN: 0).
     static std::uint8_t to_8bit(double mean);
     std::vector<std::uint8_t> pixels_8bit() const;
     std::vector<float> pixels_float() const;

@@ -29,42 +29,22 @@ struct Loaded {
     int levels = 0;
 };
 
-int levels_of(const OIIO::TypeDesc& format) {
-    if (format.basetype == OIIO::TypeDesc::UINT8) return 255;
-    if (format.basetype == OIIO::TypeDesc::UINT16) return 65535;
-    return 0;
-}
-
 Loaded read_image_file(const std::string& path) {
     if (const std::string problem = input_image_problem(path); !problem.empty())
         throw ImageInputError(problem, true);
-    CapturedStderr quiet;
-    const auto fail = [&](const std::string& why) {
-        throw ImageInputError(
-            "cannot read '" + path + "': " +
-                library_reason(why, quiet,
-                               "not a complete image in a format this program reads"),
-            false);
-    };
-    // The header first: a file that claims more pixels than memory holds is refused
-    // before anything is allocated for it.
-    OIIO::ImageSpec spec;
-    {
-        std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
-        if (!in) fail(first_line(OIIO::geterror()));
-        spec = in->spec();
-    }
-    const double bytes = double(spec.width) * spec.height * spec.nchannels * sizeof(float);
     const auto available = available_memory_bytes();
-    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 ||
-        (available && bytes > double(*available) / 3))
-        fail("its header claims " + std::to_string(spec.width) + "x" +
-             std::to_string(spec.height) + " pixels of " + std::to_string(spec.nchannels) +
-             (spec.nchannels == 1 ? " channel" : " channels") +
-             ", more than the memory available");
-    Loaded loaded{OIIO::ImageBuf(path), levels_of(spec.format)};
-    if (!loaded.buffer.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-        fail(first_line(loaded.buffer.geterror()));
+    PixelFile file;
+    try {
+        file = read_pixel_file(path, available ? *available / 3 : UINT64_MAX);
+    } catch (const UnreadableFormatError& e) {
+        throw ImageInputError(e.what(), true);
+    } catch (const std::exception& e) {
+        throw ImageInputError("cannot read '" + path + "': " + e.what(), false);
+    }
+    OIIO::ImageSpec spec(file.width, file.height, file.channels, OIIO::TypeDesc::FLOAT);
+    spec.channelnames = file.channel_names;
+    Loaded loaded{OIIO::ImageBuf(spec), file.levels};
+    loaded.buffer.set_pixels(loaded.buffer.roi(), OIIO::TypeDesc::FLOAT, file.values.data());
     return loaded;
 }
 
@@ -78,26 +58,54 @@ void quantise(OIIO::ImageBuf& buffer, int levels) {
     buffer.set_pixels(roi, OIIO::TypeDesc::FLOAT, values.data());
 }
 
-/// The picture's 8-bit values as floats of full scale 1, one channel named Y.
+/// The picture's 8-bit values as floats of full scale 1, one channel named Y; a mean that
+/// is not finite stays NaN, so that the comparison sees it.
 OIIO::ImageBuf as_buffer(const Image& image) {
     OIIO::ImageSpec spec(image.width, image.height, 1, OIIO::TypeDesc::FLOAT);
     spec.channelnames = {"Y"};
     OIIO::ImageBuf buffer(spec);
     const std::vector<std::uint8_t> levels = image.pixels_8bit();
     std::vector<float> values(levels.begin(), levels.end());
-    for (float& v : values) v /= 255.0f;
+    for (std::size_t i = 0; i < values.size(); ++i)
+        values[i] = std::isfinite(image.mean[i]) ? values[i] / 255.0f : NAN;
     buffer.set_pixels(OIIO::ROI(0, image.width, 0, image.height, 0, 1, 0, 1),
                       OIIO::TypeDesc::FLOAT, values.data());
     return buffer;
 }
 
-ImageDifference compare_buffers(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b,
-                                const Tolerance& t) {
+/// Counts the pixels with a NaN or infinite channel in `a` or `b` into `d`, and sets every
+/// channel of those pixels to 0 in both, so that OpenImageIO's statistics (which a NaN
+/// turns into NaN, and whose thresholds a NaN never exceeds) cover the finite rest.
+void set_aside_non_finite(OIIO::ImageBuf& a, OIIO::ImageBuf& b, ImageDifference& d) {
+    const OIIO::ROI roi = a.roi();
+    const auto channels = static_cast<std::size_t>(roi.nchannels());
+    std::vector<float> va(roi.npixels() * channels), vb(va.size());
+    a.get_pixels(roi, OIIO::TypeDesc::FLOAT, va.data());
+    b.get_pixels(roi, OIIO::TypeDesc::FLOAT, vb.data());
+    for (std::size_t p = 0; p < roi.npixels(); ++p) {
+        bool finite = true;
+        for (std::size_t c = p * channels; c < (p + 1) * channels; ++c)
+            finite = finite && std::isfinite(va[c]) && std::isfinite(vb[c]);
+        if (finite) continue;
+        if (d.non_finite++ == 0) {
+            d.non_finite_x = roi.xbegin + static_cast<int>(p % roi.width());
+            d.non_finite_y = roi.ybegin + static_cast<int>(p / roi.width());
+        }
+        std::fill_n(va.begin() + p * channels, channels, 0.0f);
+        std::fill_n(vb.begin() + p * channels, channels, 0.0f);
+    }
+    if (d.non_finite == 0) return;
+    a.set_pixels(roi, OIIO::TypeDesc::FLOAT, va.data());
+    b.set_pixels(roi, OIIO::TypeDesc::FLOAT, vb.data());
+}
+
+ImageDifference compare_buffers(OIIO::ImageBuf a, OIIO::ImageBuf b, const Tolerance& t) {
     ImageDifference d;
     d.pixels = static_cast<std::uint64_t>(a.spec().width) * a.spec().height;
     d.channels_a = a.spec().nchannels;
     d.channels_b = b.spec().nchannels;
     if (d.channels_a != d.channels_b) return d;
+    set_aside_non_finite(a, b, d);
     // OpenImageIO counts a pixel once, in the first tier it reaches (fail before warn);
     // a pixel over the fail threshold also counts as a warning here, as a person reads it.
     const IBA::CompareResults any = IBA::compare(a, b, 0.0f, 0.0f);
@@ -105,16 +113,19 @@ ImageDifference compare_buffers(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b
         IBA::compare(a, b, static_cast<float>(t.fail), static_cast<float>(t.fail));
     const IBA::CompareResults over_warn =
         IBA::compare(a, b, static_cast<float>(t.warn), static_cast<float>(t.warn));
-    d.differing = any.nfail;
-    d.failing = over_fail.nfail;
-    d.warning = over_warn.nfail;
+    d.differing = any.nfail + d.non_finite;
+    d.failing = over_fail.nfail + d.non_finite;
+    d.warning = over_warn.nfail + d.non_finite;
     d.max_difference = any.maxerror;
     d.max_x = any.maxx;
     d.max_y = any.maxy;
     d.max_channel = a.spec().channel_name(std::max(any.maxc, 0));
-    d.mean_error = any.meanerror;
-    d.rms_error = any.rms_error;
-    d.psnr = any.rms_error > 0 ? any.PSNR : INFINITY;
+    // The set-aside pixels added zeros to OpenImageIO's sums: the means are over the rest.
+    const std::uint64_t finite = d.pixels - d.non_finite;
+    const double share = finite ? double(d.pixels) / double(finite) : 0.0;
+    d.mean_error = any.meanerror * share;
+    d.rms_error = any.rms_error * std::sqrt(share);
+    d.psnr = d.non_finite ? NAN : any.rms_error > 0 ? any.PSNR : INFINITY;
     return d;
 }
 
@@ -180,7 +191,7 @@ const char* verdict_name(Verdict verdict) {
 }
 
 Verdict ImageDifference::verdict(const Tolerance& t) const {
-    if (channels_a != channels_b) return Verdict::kFail;
+    if (channels_a != channels_b || non_finite > 0) return Verdict::kFail;
     if (failing_percent() > t.fail_percent || max_difference > t.hard_fail)
         return Verdict::kFail;
     if (warning_percent() > t.warn_percent) return Verdict::kWarning;

@@ -37,11 +37,16 @@ struct ImageDifference {
     std::uint64_t differing = 0;         ///< pixels with any channel different at all
     std::uint64_t failing = 0;           ///< pixels with a channel over Tolerance::fail
     std::uint64_t warning = 0;           ///< pixels with a channel over Tolerance::warn
-    double max_difference = 0;           ///< largest absolute difference of one channel
-    int max_x = 0, max_y = 0;            ///< where it is
-    std::string max_channel;             ///< and in which channel ("Y", "R", ...)
-    double mean_error = 0, rms_error = 0;
-    double psnr = INFINITY;  ///< dB; infinite for identical pictures
+    /// Pixels with a NaN or infinite channel in either picture: they differ, fail and warn
+    /// whatever the tolerance, and the statistics below leave them out.
+    std::uint64_t non_finite = 0;
+    int non_finite_x = 0, non_finite_y = 0;  ///< the first of them, in reading order
+    double max_difference = 0;  ///< largest absolute difference of one finite channel
+    int max_x = 0, max_y = 0;   ///< where it is
+    std::string max_channel;    ///< and in which channel ("Y", "R", ...)
+    double mean_error = 0, rms_error = 0;  ///< over the pixels finite in both
+    /// dB; infinite for identical pictures, NaN (undefined) where a pixel is not finite.
+    double psnr = INFINITY;
     double failing_percent() const { return percent(failing); }
     double warning_percent() const { return percent(warning); }
     Verdict verdict(const Tolerance& t) const;
@@ -65,7 +70,8 @@ struct ImageInputError : std::runtime_error {
 /// empty path or anything but a regular file (a FIFO or /dev/zero would never end).
 std::string input_image_problem(const std::string& path);
 
-/// The pictures as their 8-bit files hold them (floor(256 * mean) of 255).
+/// The pictures as their 8-bit files hold them (floor(256 * mean) of 255); a mean that is
+/// NaN or infinite counts as a non-finite pixel.
 ImageDifference compare_images(const Image& a, const Image& b, const Tolerance& tolerance);
 
 /// Two image files, every channel, at the precision of the less precise one (an 8-bit file

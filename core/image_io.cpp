@@ -90,29 +90,59 @@ void check_image_path(const std::string& path) {
         throw ImageFileError(problem);
 }
 
-void verify_image_file(const std::string& path, int width, int height) {
-    // Every scanline is decoded: a file cut short by a full disk fails here, whichever
-    // library wrote it and whether or not it reported the short write.
+std::string readable_formats() {
+    return "PNG, PNM (.pgm .ppm), TIFF, OpenEXR, JPEG";
+}
+
+PixelFile read_pixel_file(const std::string& path, std::uint64_t max_bytes) {
     CapturedStderr quiet;
     const auto fail = [&](const std::string& why) {
-        throw std::runtime_error("cannot read it back: " +
-                                 library_reason(why, quiet, "the file is incomplete"));
+        throw std::runtime_error(library_reason(
+            first_line(why), quiet, "not a complete image in a format this program reads"));
     };
     std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path);
     if (!in) fail(OIIO::geterror());
-    const OIIO::ImageSpec spec = in->spec();
-    if (spec.width != width || spec.height != height)
-        fail("it reads as " + std::to_string(spec.width) + "x" + std::to_string(spec.height));
-    std::vector<float> row(static_cast<std::size_t>(spec.width) * spec.nchannels);
-    bool ok = true;
-    if (spec.tile_width > 0) {
-        std::vector<float> all(row.size() * static_cast<std::size_t>(spec.height));
-        ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, all.data());
-    } else {
-        for (int y = 0; ok && y < spec.height; ++y)
-            ok = in->read_scanline(y + spec.y, 0, OIIO::TypeDesc::FLOAT, row.data());
+    const std::string format = in->format_name();
+    if (format != "png" && format != "pnm" && format != "tiff" && format != "openexr" &&
+        format != "jpeg")
+        throw UnreadableFormatError("'" + path + "' is a " + format +
+                                    " image; this program reads " + readable_formats());
+    const OIIO::ImageSpec& spec = in->spec();
+    // The header first: a file that claims more pixels than memory holds is refused
+    // before anything is allocated for it.
+    const double bytes = double(spec.width) * spec.height * spec.nchannels * sizeof(float);
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0 || bytes > double(max_bytes))
+        fail("its header claims " + std::to_string(spec.width) + "x" +
+             std::to_string(spec.height) + " pixels of " + std::to_string(spec.nchannels) +
+             (spec.nchannels == 1 ? " channel" : " channels") +
+             ", more than the memory available");
+    PixelFile file{spec.width, spec.height, spec.nchannels, {}, 0, {}};
+    for (int c = 0; c < spec.nchannels; ++c) file.channel_names.push_back(spec.channel_name(c));
+    if (spec.format.basetype == OIIO::TypeDesc::UINT8) file.levels = 255;
+    if (spec.format.basetype == OIIO::TypeDesc::UINT16) file.levels = 65535;
+    file.values.resize(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+    // Every pixel is decoded. The libraries report a short strip or a missing end of a
+    // JPEG only in the error text, with the read itself "successful".
+    const bool ok =
+        in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, file.values.data());
+    const std::string error = in->geterror();
+    if (!ok || !error.empty()) fail(error.empty() ? "the file is incomplete" : error);
+    return file;
+}
+
+void verify_image_file(const std::string& path, int width, int height) {
+    // Every pixel is decoded: a file cut short by a full disk fails here, whichever
+    // library wrote it and whether or not it reported the short write.
+    PixelFile file;
+    try {
+        file = read_pixel_file(path);
+    } catch (const std::exception& e) {
+        throw std::runtime_error(std::string("cannot read it back: ") + e.what());
     }
-    if (!ok) fail(in->geterror());
+    if (file.width != width || file.height != height)
+        throw std::runtime_error("cannot read it back: it reads as " +
+                                 std::to_string(file.width) + "x" +
+                                 std::to_string(file.height));
 }
 
 void write_image(OutputFiles& files, const Image& image, const std::string& path) {

@@ -13,6 +13,7 @@ add_executable(sphereflake_test
     camera_test.cpp
     cli_runner.cpp
     cli_fuzz_test.cpp
+    cli_edges_test.cpp
     cli_test.cpp
     compare_test.cpp
     conformance_test.cpp
@@ -28,6 +29,8 @@ add_executable(sphereflake_test
     image_io_test.cpp
     large_array_test.cpp
     output_integrity_test.cpp
+    stop_signal_test.cpp
+    numbers_test.cpp
     reference_image_test.cpp
     render_test.cpp
     skiparray_isa_test.cpp

@@ -1,13 +1,18 @@
-// Random argument lists against the real binary, as careless scripts write them. The
-// invariants: exit code 0-3 (no crash, no hang), at most two stderr lines on bad input, no
-// existing file changed unless the run succeeded, no temporary file left.
+// Random argument lists against the real binary, as careless scripts write them: leading
+// zeros, empty values, options given twice, and now and then a stop signal at a random
+// moment. The invariants: exit code 0-3 (no crash, no hang; 128 + N only for the signal N
+// that was sent), at most two stderr lines on bad input, no existing file changed unless the
+// run succeeded, no temporary file left.
 //
 // Seeded: SPHEREFLAKE_FUZZ_SEED=N reruns one sequence, SPHEREFLAKE_FUZZ_RUNS=N sets its
 // length; a failure prints the seed, the run and its arguments.
 
+#include <signal.h>
+#include <string.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -31,10 +36,13 @@ using Pool = std::vector<std::string>;
 
 // Values a script might pass, good and bad. Levels and sizes stay small so that every run
 // takes a fraction of a second.
-const Pool kLevels = {"1", "2", "3", "0", "12", "x", "", "-1", "2.5"};
-const Pool kSizes = {"8", "16", "24", "16x8", "0", "big", "", "8x", "65537"};
-const Pool kSpp = {"1", "4", "16", "2", "x"};
-const Pool kThreads = {"1", "2", "0", "-1", "many"};
+// Leading zeros are decimal ("016" is 16, "02" is 2); signs, spaces, hex and exponents are
+// refused.
+const Pool kLevels = {"1", "2", "3", "02", "0", "12", "x", "", "-1", "2.5", "010", "+2", "2 "};
+const Pool kSizes = {"8",   "16", "24", "16x8",  "016",  "0",
+                     "big", "",   "8x", "65537", "0x10", "1e1"};
+const Pool kSpp = {"1", "4", "16", "016", "04", "2", "x", "", "-0", "014"};
+const Pool kThreads = {"1", "2", "0", "01", "-1", "many", "", "010", "0x2", " 1"};
 const Pool kBackends = {"skiparray",
                         "skiparray-2005",
                         "embree-user",
@@ -44,7 +52,11 @@ const Pool kBackends = {"skiparray",
                         "embree-user:quality=high",
                         "embree-user:bogus",
                         "skiparray:x",
-                        ""};
+                        "",
+                        "skiparray:isa=sse2,isa=sse2",
+                        "skiparray:isa=sse2,",
+                        "embree-user:,compact",
+                        "embree-user:compact,compact"};
 const Pool kBackendLists = {"skiparray,skiparray-2005",
                             "skiparray,nope",
                             "embree-user:quality=high,compact",
@@ -76,8 +88,9 @@ const Pool kJson = {"s.json",       "keep.json", "keep.png",     "fifo",
 const Pool kInputs = {"keep.png", "other.png",   "",          "fifo",      "/dev/zero",
                       "sub",      "missing.png", "trunc.png", "keep.json", "grey16.png",
                       "rgb.png",  "null.png"};
-const Pool kTolerances = {"0", "0.1", "1", "nan", "-1", "2", "x", "inf", "", "1e-3"};
-const Pool kPercents = {"0", "1", "100", "nan", "-5", "101", "x"};
+const Pool kTolerances = {"0",   "0.1", "1",    "nan",  "-1", "2",   "x",
+                          "inf", "",    "1e-3", "00.1", "-0", "0x1", " 0.1"};
+const Pool kPercents = {"0", "1", "100", "nan", "-5", "101", "x", "", "050", "1e1"};
 const Pool kDirs = {"cmp", "sub", "keep.png", "fifo", "nodir/deeper", "", "ro.png"};
 
 /// The fixture's files; every one must be unchanged after a run that did not exit 0.
@@ -126,6 +139,10 @@ struct Generator {
         return pool[std::uniform_int_distribution<std::size_t>(0, end - 1)(random)];
     }
     bool chance(double p) { return std::bernoulli_distribution(p)(random); }
+    int pick_signal() {
+        const int signals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+        return signals[std::uniform_int_distribution<int>(0, 3)(random)];
+    }
 
     std::vector<std::string> arguments() {
         std::vector<std::string> args;
@@ -222,6 +239,9 @@ struct Generator {
                     pick({"--level", "9", "", "--help", "-o"})};
         }
         if (chance(0.05)) args.push_back(pick({"--frobnicate", "-", "--", "extra"}));
+        // Now and then an option given twice, as a script that appends to a base command.
+        if (chance(0.05) && args.size() >= 3 && args[args.size() - 2].rfind("--", 0) == 0)
+            args.insert(args.end(), {args[args.size() - 2], args.back()});
         return args;
     }
 };
@@ -233,6 +253,7 @@ TEST_F(CliFuzz, RandomArgumentListsKeepTheInvariants) {
     const int runs = runs_text ? std::atoi(runs_text) : 200;
     Generator generate{std::mt19937_64(seed)};
     int exit_counts[4] = {};
+    int stopped = 0;
     for (int run = 0; run < runs; ++run) {
         const std::vector<std::string> args = generate.arguments();
         std::string what =
@@ -240,13 +261,29 @@ TEST_F(CliFuzz, RandomArgumentListsKeepTheInvariants) {
         for (const std::string& a : args)
             what += " '" + (a.size() > 40 ? a.substr(0, 12) + "..." : a) + "'";
 
-        const test::CliRun result = test::run_cli_in_child(dir_, args, [] {
-            ::alarm(60);  // a hang (reading a FIFO, say) ends as SIGALRM, not as a stuck suite
-        });
-        ASSERT_TRUE(result.exit_code >= 0 && result.exit_code <= 3)
-            << what << "\nexit " << result.exit_code << "\n"
-            << result.err;
-        ++exit_counts[result.exit_code];
+        // One run in ten is told to stop at a random moment of its life.
+        int signal_number = 0;
+        test::CliRun result;
+        if (generate.chance(0.1)) {
+            signal_number = generate.pick_signal();
+            const std::chrono::microseconds delay(
+                std::uniform_int_distribution<int>(0, 800000)(generate.random));
+            what += " (" + std::string(strsignal(signal_number)) + " after " +
+                    std::to_string(delay.count()) + " us)";
+            result = test::run_cli_and_signal(dir_, args, delay, signal_number);
+        } else {
+            result = test::run_cli_in_child(dir_, args, [] {
+                ::alarm(60);  // a hang (reading a FIFO, say) ends as SIGALRM, not stuck
+            });
+        }
+        if (signal_number && result.exit_code == 128 + signal_number) {
+            ++stopped;
+        } else {
+            ASSERT_TRUE(result.exit_code >= 0 && result.exit_code <= 3)
+                << what << "\nexit " << result.exit_code << "\n"
+                << result.err;
+            ++exit_counts[result.exit_code];
+        }
         if (result.exit_code == 2) {
             EXPECT_LE(test::line_count(result.err), 2u) << what << "\n" << result.err;
         }
@@ -269,9 +306,11 @@ TEST_F(CliFuzz, RandomArgumentListsKeepTheInvariants) {
         EXPECT_TRUE(left.empty()) << what << ": left " << left.front();
         if (HasFailure()) break;  // one failing run is enough to read
     }
-    std::printf("fuzz seed %llu, %d runs: exit 0 x%d, 1 x%d, 2 x%d, 3 x%d\n",
-                static_cast<unsigned long long>(seed), runs, exit_counts[0], exit_counts[1],
-                exit_counts[2], exit_counts[3]);
+    std::printf(
+        "fuzz seed %llu, %d runs: exit 0 x%d, 1 x%d, 2 x%d, 3 x%d, stopped by a signal "
+        "x%d\n",
+        static_cast<unsigned long long>(seed), runs, exit_counts[0], exit_counts[1],
+        exit_counts[2], exit_counts[3], stopped);
 }
 
 }  // namespace

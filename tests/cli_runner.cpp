@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
+#include <thread>
 
 namespace sphereflake::test {
 namespace {
@@ -64,8 +65,14 @@ struct Exec {
         ::dup2(in_fd, 0);
         ::dup2(out_fd, 1);
         ::dup2(err_fd, 2);
-        ::signal(SIGINT, SIG_DFL);
-        ::signal(SIGTERM, SIG_DFL);
+        // Every signal at its default, none blocked, whatever the test runner set: the
+        // program meets them as it would from a shell (SIGXFSZ, say, ends it unless it
+        // handles it itself).
+        for (int signal_number = 1; signal_number < NSIG; ++signal_number)
+            ::signal(signal_number, SIG_DFL);
+        sigset_t none;
+        sigemptyset(&none);
+        ::sigprocmask(SIG_SETMASK, &none, nullptr);
         ::execv(SPHEREFLAKE_CLI, argv.data());
         ::_exit(127);
     }
@@ -94,10 +101,37 @@ CliRun run_cli_in_child(const std::filesystem::path& dir, const std::vector<std:
 CliRun run_cli_with_file_limit(const std::filesystem::path& dir,
                                const std::vector<std::string>& args, std::size_t bytes) {
     return run_cli_in_child(dir, args, [bytes] {
-        ::signal(SIGXFSZ, SIG_IGN);
         const rlimit limit{bytes, bytes};
         ::setrlimit(RLIMIT_FSIZE, &limit);
     });
+}
+
+CliRun run_cli_with_stdout(const std::filesystem::path& dir,
+                           const std::vector<std::string>& args,
+                           const std::string& stdout_path) {
+    const std::string err = (dir.parent_path() / (dir.filename().string() + ".err")).string();
+    Exec exec(dir, args, stdout_path, err);
+    const pid_t pid = ::fork();
+    if (pid == 0) exec.run();
+    CliRun run{wait_cli(pid), "", read_text(err)};
+    std::filesystem::remove(err);
+    return run;
+}
+
+CliRun run_cli_and_signal(const std::filesystem::path& dir,
+                          const std::vector<std::string>& args, std::chrono::microseconds delay,
+                          int signal_number) {
+    const std::string out = (dir.parent_path() / (dir.filename().string() + ".out")).string();
+    const std::string err = (dir.parent_path() / (dir.filename().string() + ".err")).string();
+    Exec exec(dir, args, out, err);
+    const pid_t pid = ::fork();
+    if (pid == 0) exec.run();
+    std::this_thread::sleep_for(delay);
+    ::kill(pid, signal_number);  // too late is fine: the run has ended, and says how
+    CliRun run{wait_cli(pid), read_text(out), read_text(err)};
+    std::filesystem::remove(out);
+    std::filesystem::remove(err);
+    return run;
 }
 
 pid_t start_cli(const std::filesystem::path& dir, const std::vector<std::string>& args) {

@@ -5,10 +5,12 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include "backends/registry.h"
+#include "core/image_compare.h"
 #include "tests/cli_runner.h"
 #include "tests/test_support.h"
 
@@ -237,6 +240,115 @@ TEST_F(DiffGate, LibraryNoiseBecomesOneLineOfOurOwn) {
         EXPECT_EQ(run.err.find(": \n"), std::string::npos) << "no reason given: " << run.err;
         EXPECT_EQ(run.err.find("DEBUG"), std::string::npos) << run.err;
     }
+}
+
+// --- NaN and infinity never pass -----------------------------------------------------
+
+/// kW x kH grey floats at 0.5, with `value` in the box [5, 15) x [5, 10).
+std::vector<float> grey_with_box(float value) {
+    std::vector<float> v(std::size_t(kW) * kH, 0.5f);
+    for (int y = 5; y < 10; ++y)
+        for (int x = 5; x < 15; ++x) v[std::size_t(y) * kW + x] = value;
+    return v;
+}
+
+TEST_F(DiffGate, NanOrInfinitePixelsFailWhateverTheTolerance) {
+    // Names without "nan" or "inf" in them: the report must not print such a number.
+    write_file(dir_ / "clean.exr", 1, grey_with_box(0.5f), OIIO::TypeDesc::FLOAT);
+    write_file(dir_ / "box-n.exr", 1, grey_with_box(NAN), OIIO::TypeDesc::FLOAT);
+    write_file(dir_ / "box-i.exr", 1, grey_with_box(INFINITY), OIIO::TypeDesc::FLOAT);
+    write_file(dir_ / "all-n.exr", 1, std::vector<float>(std::size_t(kW) * kH, NAN),
+               OIIO::TypeDesc::FLOAT);
+    const std::vector<std::string> lenient = {"--fail", "1", "--fail-percent", "100",
+                                              "--warn", "1", "--warn-percent", "100"};
+    for (const auto& [a, b] :
+         {std::pair{"box-n.exr", "clean.exr"}, std::pair{"clean.exr", "box-n.exr"},
+          std::pair{"box-i.exr", "clean.exr"}, std::pair{"box-n.exr", "box-n.exr"},
+          std::pair{"all-n.exr", "all-n.exr"}}) {
+        for (bool loose : {false, true}) {
+            std::vector<std::string> args = {a, b};
+            if (loose) args.insert(args.end(), lenient.begin(), lenient.end());
+            const CliRun run = diff(args);
+            const std::string what = std::string(a) + " vs " + b + (loose ? " (lenient)" : "");
+            EXPECT_EQ(run.exit_code, 1) << what << "\n" << run.out << run.err;
+            EXPECT_NE(run.out.find("NaN or infinite"), std::string::npos) << what << run.out;
+            // No such number printed ("NaN or infinite" is the report's own words).
+            EXPECT_FALSE(
+                std::regex_search(run.out, std::regex("(^|[^a-z])(nan|inf)([^a-z]|$)")))
+                << what << ": " << run.out;
+            EXPECT_EQ(run.out.find("PSNR"), std::string::npos) << what << ": " << run.out;
+            const bool all = std::string(a) == "all-n.exr";
+            EXPECT_NE(run.out.find(all ? "1000 of them" : "50 of them"), std::string::npos)
+                << what << ": " << run.out;
+        }
+    }
+}
+
+TEST(CompareImages, ANanMeanIsANonFinitePixelNotAnEightBitValue) {
+    Image a(8, 8), b(8, 8);
+    b.mean[9] = NAN;
+    b.mean[10] = INFINITY;
+    const ImageDifference d = compare_images(a, b, Tolerance{1, 100, 1, 100});
+    EXPECT_EQ(d.non_finite, 2u);
+    EXPECT_EQ(d.non_finite_x, 1);
+    EXPECT_EQ(d.non_finite_y, 1);
+    EXPECT_EQ(d.verdict(Tolerance{1, 100, 1, 100}), Verdict::kFail);
+    EXPECT_TRUE(std::isnan(d.psnr));
+    EXPECT_EQ(d.mean_error, 0.0);
+    EXPECT_EQ(compare_images(a, a, {}).non_finite, 0u);
+}
+
+// --- Truncated or corrupt inputs are exit 3, whatever the format ----------------------
+
+TEST_F(DiffGate, ATruncatedFileOfEveryFormatReadIsExitThree) {
+    // Noise, so that no format compresses the picture into its first bytes.
+    std::vector<float> noise(std::size_t(kW) * kH * 3);
+    std::uint32_t state = 7;
+    for (float& v : noise) {
+        state = state * 1664525u + 1013904223u;
+        v = float(state >> 24) / 255.0f;
+    }
+    for (const char* name : {"n.png", "n.pgm", "n.ppm", "n.tif", "n.exr", "n.jpg"}) {
+        const int channels = std::string(name) == "n.pgm" ? 1 : 3;
+        std::vector<float> values(noise.begin(),
+                                  noise.begin() + std::size_t(kW) * kH * channels);
+        write_file(dir_ / name, channels, values,
+                   std::string(name) == "n.exr" ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
+        ASSERT_EQ(diff({name, name}).exit_code, 0) << name;
+        const std::string bytes = test::read_text(dir_ / name);
+        for (const double keep : {0.1, 0.5, 0.9, 0.99}) {
+            const std::string cut = std::string("cut-") + name;
+            std::ofstream(dir_ / cut, std::ios::binary)
+                << bytes.substr(0, std::size_t(double(bytes.size()) * keep));
+            for (const auto& args :
+                 {std::vector<std::string>{cut, name}, std::vector<std::string>{name, cut}}) {
+                const CliRun run = diff(args);
+                const std::string what =
+                    std::string(name) + " cut to " + std::to_string(keep) + ": " + run.out;
+                EXPECT_EQ(run.exit_code, 3) << what << run.err;
+                EXPECT_EQ(line_count(run.err), 1u) << what << run.err;
+                EXPECT_NE(run.err.find("cannot read '" + cut + "'"), std::string::npos)
+                    << what << run.err;
+            }
+        }
+    }
+}
+
+TEST_F(DiffGate, AnImageInAFormatNotReadIsBadInput) {
+    write_file(dir_ / "rgb.bmp", 3, base_);
+    const CliRun run = diff({"rgb.bmp", "rgb.png"});
+    EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
+    EXPECT_NE(run.err.find("rgb.bmp"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("PNG"), std::string::npos) << run.err;  // names what it reads
+}
+
+TEST_F(DiffGate, ADifferencePictureThatCannotBeMadeIsSaidToBeMissing) {
+    std::vector<float> grey(std::size_t(kW) * kH, 0.5f);
+    write_file(dir_ / "grey.png", 1, grey);
+    const CliRun run = diff({"grey.png", "rgb.png", "-o", "d.png"});
+    EXPECT_EQ(run.exit_code, 1) << run.err;
+    EXPECT_NE(run.out.find("-o not written"), std::string::npos) << run.out;
+    EXPECT_FALSE(fs::exists(dir_ / "d.png"));
 }
 
 // --- compare ----------------------------------------------------------------------------

@@ -292,7 +292,8 @@ TEST_F(OutputIntegrity, LongNamesWorkUpToTheLimitAndAreRefusedBeyondIt) {
 }
 
 TEST_F(OutputIntegrity, SignalsRemoveTheTemporariesAndExitWith128PlusTheSignal) {
-    for (const int signal_number : {SIGTERM, SIGINT}) {
+    for (const int signal_number :
+         {SIGTERM, SIGINT, SIGHUP, SIGQUIT, SIGALRM, SIGUSR1, SIGUSR2, SIGXCPU, SIGVTALRM}) {
         precious("keep.png");
         precious("keep.json");
         // Long enough to be caught while rendering; the temporaries exist from the start.

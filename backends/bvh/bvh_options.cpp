@@ -1,45 +1,35 @@
 #include "backends/bvh/bvh_options.h"
 
-#include <sstream>
 #include <stdexcept>
+
+#include "core/backend_options.h"
+#include "core/decimal.h"
 
 namespace sphereflake::bvh {
 namespace {
 
 constexpr const char* kAllowed = "allowed: leaf=1..16, cost=0.1..100, isa=sse2|avx2|avx512";
 
-/// The number after "name=" in `part`, or nullopt when `part` is not about `name`.
-bool value_of(const std::string& part, const std::string& name, double& value) {
-    if (part.rfind(name + "=", 0) != 0) return false;
-    const std::string text = part.substr(name.size() + 1);
-    std::size_t used = 0;
-    try {
-        value = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (text.empty() || used != text.size())
-        throw std::invalid_argument("bvh option '" + part + "' is not a number; " + kAllowed);
-    return true;
-}
-
 }  // namespace
 
 BvhOptions parse_bvh_options(const std::string& text, BvhBuildSettings defaults) {
     BvhOptions options{defaults};
     BvhBuildSettings& settings = options.build;
-    std::istringstream parts(text);
-    for (std::string part; std::getline(parts, part, ',');) {
-        double v = 0;
-        if (part.rfind("isa=", 0) == 0) {
-            options.isa = parse_isa(part.substr(4));
-        } else if (value_of(part, "leaf", v) && v >= 1 && v <= 16 && v == static_cast<int>(v)) {
-            settings.max_leaf_size = static_cast<unsigned>(v);
-        } else if (value_of(part, "cost", v) && v >= 0.1 && v <= 100) {
-            settings.traversal_cost = static_cast<float>(v);
+    for (const BackendOption& part : split_backend_options("bvh", text, kAllowed)) {
+        if (part.name == "isa" && part.has_value) {
+            options.isa = parse_isa(part.value);
+            continue;
+        }
+        // Numbers are read as every number of the command line is (core/decimal.h).
+        const auto leaf = parse_decimal_whole(part.value);
+        const auto cost = parse_decimal_real(part.value);
+        if (part.name == "leaf" && leaf && *leaf >= 1 && *leaf <= 16) {
+            settings.max_leaf_size = static_cast<unsigned>(*leaf);
+        } else if (part.name == "cost" && cost && *cost >= 0.1 && *cost <= 100) {
+            settings.traversal_cost = static_cast<float>(*cost);
         } else {
-            throw std::invalid_argument("unknown or out-of-range bvh option '" + part + "'; " +
-                                        kAllowed);
+            throw std::invalid_argument("unknown or out-of-range bvh option '" + part.word +
+                                        "'; " + kAllowed);
         }
     }
     return options;

@@ -3,17 +3,18 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "core/backend_options.h"
+
 namespace sphereflake {
 
 WalkOptions parse_walk_options(const std::string& backend, const std::string& options) {
+    constexpr const char* kAllowed =
+        "allowed: isa=sse2|avx2|avx512, walk=auto|single|packet, flight=1|2|4|8";
     WalkOptions parsed;
-    std::string_view rest = options;
-    while (!rest.empty()) {
-        const auto comma = rest.find(',');
-        const std::string_view word = rest.substr(0, comma);
-        rest = comma == std::string_view::npos ? "" : rest.substr(comma + 1);
-        if (word.rfind("isa=", 0) == 0) {
-            parsed.isa = parse_isa(word.substr(4));
+    for (const BackendOption& option : split_backend_options(backend, options, kAllowed)) {
+        const std::string& word = option.word;
+        if (option.name == "isa" && option.has_value) {
+            parsed.isa = parse_isa(option.value);
         } else if (word == "walk=auto") {
             parsed.rule = WalkRule::kAuto;
         } else if (word == "walk=single") {
@@ -24,9 +25,8 @@ WalkOptions parse_walk_options(const std::string& backend, const std::string& op
                    word == "flight=8") {
             parsed.in_flight = word.back() - '0';
         } else {
-            throw std::invalid_argument(backend + ": unknown option '" + std::string(word) +
-                                        "'; allowed: isa=sse2|avx2|avx512, "
-                                        "walk=auto|single|packet, flight=1|2|4|8");
+            throw std::invalid_argument(backend + ": unknown option '" + word + "'; " +
+                                        kAllowed);
         }
     }
     return parsed;

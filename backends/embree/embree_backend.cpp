@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
 #include "backends/embree/embree_api.h"
+#include "core/backend_options.h"
 #include "core/flake.h"
 #include "core/flake_bounds.h"
 #include "core/float_ray.h"
@@ -29,14 +29,14 @@ EmbreeOptions parse_embree_options(const std::string& text) {
         {"compact", [](EmbreeOptions& o) { o.compact = true; }},
         {"robust", [](EmbreeOptions& o) { o.robust = true; }},
     };
+    constexpr const char* kAllowed =
+        "allowed: quality=low|medium|high, path=1|4|8|16|stream, compact, robust";
     EmbreeOptions options;
-    std::istringstream parts(text);
-    for (std::string part; std::getline(parts, part, ',');) {
-        const auto found = kOptions.find(part);
+    for (const BackendOption& part : split_backend_options("embree", text, kAllowed)) {
+        const auto found = kOptions.find(part.word);
         if (found == kOptions.end())
-            throw std::invalid_argument(
-                "unknown Embree option '" + part +
-                "'; allowed: quality=low|medium|high, path=1|4|8|16|stream, compact, robust");
+            throw std::invalid_argument("unknown Embree option '" + part.word + "'; " +
+                                        kAllowed);
         found->second(options);
     }
     return options;

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "core/backend_options.h"
 #include "core/flake_bounds.h"
 
 namespace sphereflake {
@@ -15,11 +16,13 @@ skip::SkipKernels kernels_for(Isa isa) {
 }  // namespace
 
 SkipArray::SkipArray(const std::string& options) : isa_(best_isa()) {
-    if (options.rfind("isa=", 0) == 0 && options.find(',') == std::string::npos)
-        isa_ = parse_isa(std::string_view(options).substr(4));
-    else if (!options.empty())
-        throw std::invalid_argument("skiparray: unknown option '" + options +
-                                    "'; allowed: isa=sse2|avx2|avx512");
+    constexpr const char* kAllowed = "allowed: isa=sse2|avx2|avx512";
+    for (const BackendOption& option : split_backend_options("skiparray", options, kAllowed)) {
+        if (option.name != "isa" || !option.has_value)
+            throw std::invalid_argument("skiparray: unknown option '" + option.word + "'; " +
+                                        kAllowed);
+        isa_ = parse_isa(option.value);
+    }
     kernels_ = kernels_for(isa_);
 }
 
