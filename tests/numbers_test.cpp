@@ -154,6 +154,20 @@ TEST_F(NumericOptions, WholeNumbersRefuseAnExponentRealsTakeIt) {
     }
 }
 
+TEST_F(NumericOptions, ALeadingZeroIsSixteenForEveryOption) {
+    // 016 is sixteen: taken where sixteen is allowed, refused (naming 16) where it is not.
+    for (const NumericOption& o : kOptions) {
+        const bool too_large = o.flag == "--fail" || o.flag == "--warn" ||
+                               (o.flag == "--level" && o.command.front() != "info");
+        const test::CliRun run = test::run_cli(dir_, with(o.command, o.flag, "016"));
+        const std::string what = o.command.front() + " " + o.flag + " 016\n" + run.err;
+        EXPECT_EQ(run.exit_code, too_large ? 2 : 0) << what;
+        if (too_large) {
+            EXPECT_NE(run.err.find("16"), std::string::npos) << what;
+        }
+    }
+}
+
 TEST_F(NumericOptions, ALeadingZeroIsDecimalAndTheCheckedValueIsTheUsedOne) {
     // --spp 016 is sixteen samples (CLI11 alone read it as octal 14 and overran a buffer).
     auto run =
