@@ -36,9 +36,12 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(sphereflake_flags INTERFACE)
 add_library(sphereflake::flags ALIAS sphereflake_flags)
 # -Wno-restrict: GCC 12 reports std::string concatenation falsely (GCC bug 105329).
+# -march=native reaches every target but the ISA variants (SPHEREFLAKE_ISA_VARIANT, set by
+# sphereflake_isa_variants()), which get exactly their own ISA's flags: the "sse2" walk is
+# SSE2 on every build (tests/CMakeLists.txt checks its objects).
 target_compile_options(sphereflake_flags INTERFACE
     -Wall -Wextra -Wpedantic -Wno-restrict -ffp-contract=off -fno-fast-math -fno-math-errno
-    $<$<BOOL:${SPHEREFLAKE_NATIVE}>:-march=native>)
+    $<$<AND:$<BOOL:${SPHEREFLAKE_NATIVE}>,$<NOT:$<BOOL:$<TARGET_PROPERTY:SPHEREFLAKE_ISA_VARIANT>>>>:-march=native>)
 target_compile_definitions(sphereflake_flags INTERFACE
     GLM_FORCE_XYZW_ONLY GLM_FORCE_CTOR_INIT)
 if(SPHEREFLAKE_SANITIZE)

@@ -31,7 +31,7 @@ target_link_libraries(sphereflake_backends PUBLIC
     sphereflake_skiparray sphereflake_skiparray_2005 sphereflake_bruteforce
     sphereflake_flake_wide sphereflake_flake_procedural)
 
-# Embree 4 first, Embree 3 (Debian 12) otherwise; only backends/embree/ sees its headers.
+# Embree 3 (Debian 12's libembree-dev); only backends/embree/ sees its headers.
 find_package(embree 3 REQUIRED)
 add_library(sphereflake_embree STATIC embree/embree_api.cpp embree/embree_backend.cpp
     embree/embree_bvh_builder.cpp)

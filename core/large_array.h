@@ -76,6 +76,8 @@ class LargeArray {
     T& operator[](std::uint64_t i) { return data_[i]; }
     const T& operator[](std::uint64_t i) const { return data_[i]; }
     std::uint64_t size() const { return count_; }
+    /// Bytes allocated for the elements (what a backend reports as its memory).
+    std::uint64_t bytes() const { return bytes_; }
 
   private:
     /// Faults every page of [p, p + bytes) in, chunk by chunk on all worker threads; false

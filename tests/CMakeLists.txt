@@ -45,3 +45,12 @@ target_compile_definitions(sphereflake_test PRIVATE
     SPHEREFLAKE_BENCH="$<TARGET_FILE:sphereflake_bench>")
 add_dependencies(sphereflake_test sphereflake sphereflake_bench)
 gtest_discover_tests(sphereflake_test DISCOVERY_TIMEOUT 60)
+
+# The ISA variants hold only their own ISA's instructions, whatever SPHEREFLAKE_NATIVE says
+# (backends/common/isa_variants.cmake).
+foreach(isa sse2 avx2)
+    get_property(objects GLOBAL PROPERTY SPHEREFLAKE_ISA_OBJECTS_${isa})
+    add_test(NAME IsaVariants.${isa}ObjectsHoldNoWiderInstruction
+        COMMAND ${CMAKE_COMMAND} -DISA=${isa} "-DOBJECTS=${objects}"
+            -DOBJDUMP=${CMAKE_OBJDUMP} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_isa_objects.cmake)
+endforeach()

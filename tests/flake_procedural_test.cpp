@@ -96,7 +96,9 @@ TEST(FlakeProcedural, StoresNoSpheres) {
     }
     const auto backend = test::build_backend("flake-procedural", 12);
     EXPECT_EQ(backend->stats().sphere_count, 35303692060u);
-    EXPECT_EQ(backend->stats().memory_bytes, info.estimate_bytes(12));
+    EXPECT_GT(backend->stats().memory_bytes, 0u);  // its per-depth tables, nothing per sphere
+    EXPECT_LE(backend->stats().memory_bytes, 2048u);
+    EXPECT_LE(backend->stats().memory_bytes, info.estimate_bytes(12));
 }
 
 // The last sphere in pre-order is the leaf reached by child 8 at every step: at level 12 its

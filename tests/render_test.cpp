@@ -1,5 +1,7 @@
 // Renderer properties: determinism across thread counts, and no shadow acne.
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
@@ -49,6 +51,20 @@ TEST_P(EveryBackend, LevelOneHasNoShadowedPixelFacingTheLight) {
                 << GetParam() << " pixel row " << i << " column " << j << " is shadowed";
         }
     EXPECT_GT(lit, 1000u);
+}
+
+TEST_P(EveryBackend, ReportsWhatItAllocatedWithinItsEstimate) {
+    // memory_bytes is measured from the backend's own arrays (Embree's from its memory
+    // monitor), not copied from estimate_bytes; the memory guard relies on the estimate
+    // being an upper bound at every level it takes.
+    const BackendInfo& info = *find_backend(GetParam());
+    for (int level : {2, 4, std::min(5, info.max_level)}) {
+        const auto backend = test::build_backend(GetParam(), level);
+        const BuildStats& stats = backend->stats();
+        EXPECT_GT(stats.memory_bytes, 0u) << GetParam() << " level " << level;
+        EXPECT_LE(stats.memory_bytes, info.estimate_bytes(level))
+            << GetParam() << " level " << level;
+    }
 }
 
 TEST_P(EveryBackend, CountsRaysAndBuildStats) {

@@ -35,7 +35,8 @@ BuildStats BruteForce<A>::build_structure(int level) {
         centers_[n.index] = Vec(n.center);
         radii_[n.index] = static_cast<Real>(n.radius);
     });
-    return {0, estimate_bytes(level), count, count};
+    return {0, centers_.capacity() * sizeof(Vec) + radii_.capacity() * sizeof(Real), count,
+            count};
 }
 
 // Tests every sphere in id order and keeps the first of the nearest (strict <), which is

@@ -51,7 +51,7 @@ BuildStats FlakeProcedural::build_structure(int level) {
                                         .inverse_radius = 1.0 / static_cast<double>(radius),
                                         .reach = depth.height > 1 ? bound : radius};
     }
-    return {0, estimate_bytes(level), 0, layout.sphere_count()};
+    return {0, sizeof(scene_), 0, layout.sphere_count()};  // no array: the tables are all
 }
 
 void FlakeProcedural::intersect(std::span<const Ray> rays, std::span<Hit> hits) const {

@@ -51,7 +51,7 @@ BuildStats FlakeWide::build_structure(int level) {
     s.root_center = glm::vec3(0.0f);  // the generator's root sits at the origin
     kernels_.build(layout, families);
     s.families = families;
-    return {0, estimate_bytes(level), s.family_count, layout.sphere_count()};
+    return {0, families_.bytes(), s.family_count, layout.sphere_count()};
 }
 
 void FlakeWide::intersect(std::span<const Ray> rays, std::span<Hit> hits) const {

@@ -19,7 +19,7 @@ BuildStats SkipArray2005::build_structure(int level) {
         nodes[n.index] = SkipNode2005{n.center, 2.0 * n.radius, n.center, n.radius,
                                       layout.depth(n.depth).skip_2005};
     });
-    return {0, estimate_bytes(level), count_, count_};
+    return {0, count_ * sizeof(nodes[0]), count_, count_};
 }
 
 // The 2005 walk. A bound is skipped when the ray's segment (tnear, closest) misses it. 2005

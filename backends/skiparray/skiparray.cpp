@@ -48,7 +48,7 @@ BuildStats SkipArray::build_structure(int level) {
     kernels_.build(layout, nodes);
     scene_.nodes = nodes;
     scene_.count = count;
-    return {0, estimate_bytes(level), count, count};
+    return {0, nodes_.bytes(), count, count};
 }
 
 void SkipArray::intersect(std::span<const Ray> rays, std::span<Hit> hits) const {
