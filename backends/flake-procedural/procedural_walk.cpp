@@ -4,9 +4,10 @@
 #include <algorithm>
 
 #include "backends/common/group_queries.h"
+#include "backends/common/nine_packet.h"
 #include "backends/common/ray_coherence.h"
 #include "backends/common/ray_lanes.h"
-#include "backends/flake-procedural/procedural_packet.h"
+#include "backends/flake-procedural/procedural_source.h"
 #include "core/flake_bounds.h"
 
 namespace sphereflake::procedural {
@@ -34,16 +35,11 @@ struct Walk {
             FoundLanes<W, SphereId> found;
             const bool packet = walks_as_packet<W>(s.rule, frays);
             if (packet) {
-                const PacketFound<W> f = walk_packet<AnyHit, Count>(s, frays, ignore, counts);
-                for (int l = 0; l < n; ++l) {
-                    found.t[l] = f.t[l];
-                    found.id[l] = f.id[l];
-                    if constexpr (!AnyHit && !Count) {
-                        if (f.id[l] == kNoSphere) continue;
-                        found.set_sphere(l, f.center[l],
-                                         s.depths[static_cast<std::size_t>(f.depth[l])]);
-                    }
-                }
+                PlacedFamilies source(s);
+                ScalarHits<W, SphereId> hits(ignore);
+                walk_packet<AnyHit, Count>(source, frays, hits, counts);
+                hits.template write<!AnyHit && !Count>(
+                    found, n, [&](int d) -> const ProceduralDepth& { return source.depth(d); });
                 result(k0, lanes, frays, found);
                 continue;
             }

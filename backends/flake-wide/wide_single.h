@@ -10,6 +10,7 @@
 #include "backends/common/interleave.h"
 #include "backends/common/sphere_lanes.h"
 #include "backends/flake-wide/wide_scene.h"
+#include "backends/flake-wide/wide_source.h"
 #include "core/float_ray.h"
 #include "core/sphere_test.h"
 
@@ -43,15 +44,6 @@ inline glm::vec3 found_center(const WideScene& s, const Found& f) {
     if (f.lane < 0) return s.root_center;
     const Family& fam = s.families[f.family];
     return {fam.x[f.lane], fam.y[f.lane], fam.z[f.lane]};
-}
-
-/// Register c of a stored family's 9 centres, as visit_family() and beam_meets_family()
-/// take them (lanes past child 8 are zeros; nothing past the family is read).
-template <int W>
-inline void stored_centres(const Family& fam, int c, Floats<W>& x, Floats<W>& y, Floats<W>& z) {
-    const int lanes = std::min(W, 9 - c * W);
-    x = load_first<W>(fam.x + c * W, lanes), y = load_first<W>(fam.y + c * W, lanes),
-    z = load_first<W>(fam.z + c * W, lanes);
 }
 
 /// One ray's walk, a family at a time, so that several rays can be kept in flight: a lone

@@ -5,9 +5,10 @@
 #include <cstring>
 
 #include "backends/common/group_queries.h"
+#include "backends/common/nine_packet.h"
 #include "backends/common/ray_coherence.h"
 #include "backends/flake-wide/wide_group_start.h"
-#include "backends/flake-wide/wide_packet.h"
+#include "backends/flake-wide/wide_source.h"
 #include "core/flake_bounds.h"
 
 namespace sphereflake::wide {
@@ -32,20 +33,11 @@ struct Walk {
             const bool packet = walks_as_packet<W>(s.rule, frays);
             FoundLanes<W> found;
             if (packet) {
-                const PacketFound<W> f = walk_packet<AnyHit, Count>(s, frays, counts);
-                std::memcpy(found.t, &f.t, sizeof found.t);
-                std::memcpy(found.id, &f.id, sizeof found.id);
-                if constexpr (!AnyHit && !Count) {
-                    std::memcpy(found.cx, &f.cx, sizeof found.cx);
-                    std::memcpy(found.cy, &f.cy, sizeof found.cy);
-                    std::memcpy(found.cz, &f.cz, sizeof found.cz);
-                    for (int l = 0; l < n; ++l) {
-                        if (f.id[l] == kNoStoredSphere) continue;
-                        const WideDepth& depth = s.depths[f.depth[l]];
-                        found.radius[l] = depth.radius;
-                        found.inverse_radius[l] = depth.inverse_radius;
-                    }
-                }
+                StoredFamilies source{s};
+                LaneHits<W> hits(frays);
+                walk_packet<AnyHit, Count>(source, frays, hits, counts);
+                hits.template write<!AnyHit && !Count>(
+                    found, n, [&](int d) -> const WideDepth& { return source.depth(d); });
             } else {
                 const GroupStart<W> start = start_group<AnyHit, Count>(s, frays, counts);
                 FloatRay single[W];

@@ -1,0 +1,133 @@
+#pragma once
+// A packet of kWidth rays (16 with AVX-512, 8 with AVX2, 4 with SSE2) through a 9-ary flake,
+// one ray per lane, written once for every family source (family_source.h: stored or placed
+// centres) and hit rule (packet_sinks.h). Each family is opened once for the whole packet;
+// a beam test (packet_beam.h) skips the children no ray of the packet can come near; the
+// others are taken one after the other, each a full-width projection, sphere test and bound
+// test, so each lane does exactly the single walk's tests and the answers are its bits. A
+// pushed child keeps every ray's squared entry test and the mask of rays that met its bound;
+// when it is popped, rays whose closest hit is nearer drop out. Per-ISA code.
+
+#include <cstdint>
+
+#include "backends/common/packet_beam.h"
+#include "backends/common/packet_sinks.h"
+#include "backends/common/sphere_lanes.h"
+
+namespace sphereflake::SPHEREFLAKE_ISA_NS {
+
+/// A node still to visit by some rays of the packet.
+template <int W, typename Node>
+struct PacketEntry {
+    // Each ray's b and bound_sq - miss_sq for the node's bound (meaningful where in `rays`):
+    // the single walk's entry test, squared, so that no lane takes a square root for it.
+    Floats<W> along, disc;
+    unsigned rays;  ///< the rays that met the bound
+    float key;      ///< the first such ray's b: the packet's visiting order
+    Node node;
+    std::int32_t depth;
+};
+
+/// Walks the rays of `r` through `source`'s flake; `hits` takes what each finds.
+template <bool AnyHit, bool Count, int W, typename Source, typename Hits>
+void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
+                 TraversalCounts* counts) {
+    using Id = typename Source::Id;
+    using Entry = PacketEntry<W, typename Source::Node>;
+    if constexpr (Count) ++counts->packets;
+    const UInts<W> zero_u{};
+    // Lanes without a ray to trace get an empty segment, so they meet nothing (their
+    // coordinates are zeros: to_float_rays() leaves them so).
+    const Ints<W> traced = (lane_bits<W>() & r.traceable) != zero_u;
+    const Floats<W> ox = r.ox, oy = r.oy, oz = r.oz, dx = r.dx, dy = r.dy, dz = r.dz;
+    const Floats<W> tnear = traced ? r.tnear : splat<W>(INFINITY);
+    Floats<W> closest = traced ? r.tfar : splat<W>(-INFINITY);
+    unsigned live = (r.n >= 32 ? 0u : 1u << r.n) - 1;  // untraceable ones fail the bound test
+
+    // The root sphere (id 0), then the root's bound, for every lane.
+    const glm::vec3 centre = source.root_center();
+    const LaneProjection<W> root = project_lanes<W>(ox, oy, oz, dx, dy, dz, splat<W>(centre.x),
+                                                    splat<W>(centre.y), splat<W>(centre.z));
+    const Floats<W> root_r_sq = splat<W>(source.depth(0).radius_sq);
+    if (const unsigned within =
+            cmp_bits<Cmp::kGe, W>(root_r_sq - root.miss_sq, splat<W>(0.0f)) & live) {
+        const Floats<W> t = sphere_t_lanes<W>(root, root_r_sq, tnear);
+        if (hits.template offer<AnyHit>(within, t, tnear, Id(0), centre, 0, closest, live))
+            return;
+    }
+    if (source.level() == 1) return;
+    {
+        const LaneSpan<W> span = ball_span_lanes<W>(root, splat<W>(source.depth(0).bound_sq));
+        live &= mask_bits<W>((span.entry < closest) & (span.exit > tnear));
+    }
+    if (!live) return;
+
+    const PacketBeam beam = packet_beam<W>(r, traced);
+    Entry stack[9 * Source::kMaxLevel + 1];
+    int top = 0;
+    stack[top++] = Entry{tnear, splat<W>(INFINITY), live, 0.0f, source.root(), 0};
+    while (top > 0) {
+        const Entry e = stack[--top];  // a copy: the pushes below overwrite its slot
+        // Rays whose closest hit lies before the bound's entry drop out: b - sqrt(disc) >
+        // closest, squared as in the single walk (a tie is kept: a lower id may lie there).
+        const Floats<W> to_far = e.along - closest;
+        const unsigned beyond = cmp_bits<Cmp::kGt, W>(to_far, splat<W>(0.0f)) &
+                                cmp_bits<Cmp::kGt, W>(to_far * to_far, e.disc);
+        const unsigned active = e.rays & live & ~beyond;
+        if (!active) continue;
+        const int depth = e.depth + 1;  // the children's depth
+        const auto& child = source.depth(depth);
+        const bool inner = depth + 1 < source.level();
+        const auto family = source.open(e.node, e.depth);
+        const unsigned near_children = beam_meets_family<W>(
+            beam,
+            [&](int c, Floats<W>& x, Floats<W>& y, Floats<W>& z) {
+                family.centres(c, x, y, z);
+            },
+            child.reach);
+        if constexpr (Count) {
+            // Each ray tests the children the beam comes near (once for the whole packet,
+            // counted as one bound test per child and packet), not all nine.
+            const auto rays_here = static_cast<unsigned>(__builtin_popcount(active));
+            const auto tested = static_cast<unsigned>(__builtin_popcount(near_children));
+            ++counts->packet_nodes;
+            counts->nodes += rays_here;
+            counts->sphere_tests += tested * rays_here;
+            counts->bound_tests += 9 + (inner ? tested * rays_here : 0);
+        }
+        const Floats<W> radius_sq = splat<W>(child.radius_sq),
+                        bound_sq = splat<W>(child.bound_sq);
+        const int base = top;
+        for (unsigned near = near_children; near; near &= near - 1) {
+            const int j = __builtin_ctz(near);
+            const glm::vec3 c = family.centre(j);
+            const LaneProjection<W> p = project_lanes<W>(ox, oy, oz, dx, dy, dz, splat<W>(c.x),
+                                                         splat<W>(c.y), splat<W>(c.z));
+            // As bits first (a compare straight into a mask register): most children are
+            // missed by the whole packet, and only then is a vector mask built.
+            if (const unsigned within =
+                    cmp_bits<Cmp::kGe, W>(radius_sq - p.miss_sq, splat<W>(0.0f)) & active) {
+                const Floats<W> t = sphere_t_lanes<W>(p, radius_sq, tnear);
+                const Id id = family.first_id + Id(j) * child.id_step;
+                if (hits.template offer<AnyHit>(within, t, tnear, id, c, depth, closest, live))
+                    return;
+            }
+            if (!inner) continue;
+            const Floats<W> disc = bound_sq - p.miss_sq;
+            const unsigned meets =
+                segment_meets_ball_bits<W>(p, disc, tnear, closest) & active & live;
+            if (!meets) continue;
+            const Entry pending{p.along,         disc, meets, p.along[__builtin_ctz(meets)],
+                                family.child(j), depth};
+            // Farthest first below, nearest on top.
+            int i = top++;
+            while (i > base && stack[i - 1].key < pending.key) {
+                stack[i] = stack[i - 1];
+                --i;
+            }
+            stack[i] = pending;
+        }
+    }
+}
+
+}  // namespace sphereflake::SPHEREFLAKE_ISA_NS
