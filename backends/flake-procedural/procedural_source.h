@@ -11,7 +11,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "backends/flake-procedural/procedural_single.h"
+#include "backends/flake-procedural/procedural_place.h"
 
 namespace sphereflake::procedural::SPHEREFLAKE_ISA_NS {
 
@@ -38,27 +38,38 @@ struct PlacedFamilies {
         Node child(int j) const { return {j}; }
     };
 
-    const ProceduralScene& s;
+    /// Placing is the work a gather would save; the group's second visit is not done.
+    static constexpr bool kGathers = false;
+
+    const ProceduralScene* s = nullptr;
     /// families[d]: the children placed at depth d; families[0] holds the root alone.
     PlacedFamily families[kMaxProceduralLevel];
 
-    explicit PlacedFamilies(const ProceduralScene& scene) : s(scene) {
+    PlacedFamilies() = default;  ///< for walkers, which adopt() a group's
+    explicit PlacedFamilies(const ProceduralScene& scene) : s(&scene) {
         PlacedFamily& root = families[0];
         root.cx[0] = root.cy[0] = root.cz[0] = 0.0;
-        root.ax[0] = s.root_axis.x, root.ay[0] = s.root_axis.y, root.az[0] = s.root_axis.z;
+        root.ax[0] = s->root_axis.x, root.ay[0] = s->root_axis.y, root.az[0] = s->root_axis.z;
         root.first_id = 0;
     }
 
-    int level() const { return s.level; }
-    const ProceduralDepth& depth(int d) const { return s.depths[static_cast<std::size_t>(d)]; }
+    int level() const { return s->level; }
+    const ProceduralDepth& depth(int d) const { return s->depths[static_cast<std::size_t>(d)]; }
     glm::vec3 root_center() const { return glm::vec3(0.0f); }
     Node root() const { return {0}; }
     Children open(const Node& n, int depth) {
         Children children;
-        children.first_id = place_child_family(s, families, depth, n.lane, children.f).first_id;
+        children.first_id =
+            place_child_family(*s, families, depth, n.lane, children.f).first_id;
         return children;
     }
     void prefetch(const Node&) const {}
+    /// A walk carries on from the group's source: the root and the root's family it placed.
+    void adopt(const PlacedFamilies& group) {
+        s = group.s;
+        families[0] = group.families[0];
+        families[1] = group.families[1];
+    }
 };
 
 }  // namespace sphereflake::procedural::SPHEREFLAKE_ISA_NS

@@ -1,0 +1,197 @@
+#pragma once
+// The first visits of every single-ray walk, done for a whole group at once: each ray of a
+// group tests the root, then (when it meets the root's bound) the root's family, opened once
+// for the group, so those tests run with one ray per lane and every lane shares the
+// family's centres. Where the source can gather its families lane by lane (stored ones),
+// each ray's next visit, the nearest root child, is done in lanes too. Each lane does exactly
+// SingleWalker's tests in its order (spheres j = 0..8 against the running closest hit, then
+// the child bounds against the final one, pushed as step() pushes them), and hands the walk
+// the stack it would have had. Measured (docs/experiments.md): on random rays these two visits
+// were a third of a level-6 walk, each a chain of dependent tests and branches per ray.
+// Per-ISA code.
+
+#include <cstdint>
+
+#include "backends/common/nine_single.h"
+#include "backends/common/packet_sinks.h"
+#include "backends/common/ray_lanes.h"
+#include "backends/common/sphere_lanes.h"
+
+namespace sphereflake::SPHEREFLAKE_ISA_NS {
+
+/// Where each ray of a group stands after the group's visits: its closest hit so far and
+/// its pending entries, as its walk's stack holds them.
+template <int W, typename Source>
+struct GroupStart {
+    using Id = typename Source::Id;
+    using Entry = WalkEntry<typename Source::Node>;
+    /// The root's 9 children, less the one the second visit popped, plus that one's 9.
+    static constexpr int kPending = 18;
+
+    Source source;  ///< what the group opened (a placed source keeps the root's family)
+    WalkFound<Id> found[W];
+    float closest[W];
+    int top[W] = {};
+    Entry stack[W][kPending];
+    unsigned finished = 0;  ///< bit l: ray l has nothing left to visit
+};
+
+/// The group's visits of the rays of `r` (ray l ignores ignore[l]).
+template <bool AnyHit, bool Count, int W, typename Source>
+void start_group(GroupStart<W, Source>& g, const FloatRayLanes<W>& r,
+                 const typename Source::Id* ignore, TraversalCounts* counts) {
+    using Id = typename Source::Id;
+    using Entry = typename GroupStart<W, Source>::Entry;
+    Source& source = g.source;
+    const UInts<W> zero_u{};
+    const unsigned traced_bits = r.traceable & ((r.n >= 32 ? 0u : 1u << r.n) - 1);
+    const Ints<W> traced = (lane_bits<W>() & traced_bits) != zero_u;
+    const Floats<W> tnear = traced ? r.tnear : splat<W>(INFINITY);
+    Floats<W> closest = traced ? r.tfar : splat<W>(-INFINITY);
+    unsigned finished = 0, visiting = 0;
+
+    // SingleWalker's sphere accept, for lane l: sphere `id` (centre c, at depth d) met at t.
+    const auto offer = [&](int l, float t, Id id, const glm::vec3& c, int d) {
+        if (id == ignore[l] || !better(t, id, closest[l], g.found[l])) return;
+        closest[l] = t;
+        g.found[l] = WalkFound<Id>{t, id, c, d};
+        if constexpr (AnyHit) visiting &= ~(1u << l), finished |= 1u << l;
+    };
+    // The candidates of one sphere among `lanes`, offered in lane order.
+    const auto offer_sphere = [&](const LaneProjection<W>& p, Floats<W> radius_sq,
+                                  unsigned lanes, auto&& id_of, auto&& centre_of, int d) {
+        unsigned candidates =
+            cmp_bits<Cmp::kGe, W>(radius_sq - p.miss_sq, splat<W>(0.0f)) & lanes;
+        if (!candidates) return;
+        const Floats<W> t = sphere_t_lanes<W>(p, radius_sq, tnear);
+        candidates &= cmp_bits<Cmp::kGt, W>(t, tnear) & cmp_bits<Cmp::kLe, W>(t, closest);
+        for (; candidates; candidates &= candidates - 1) {
+            const int l = __builtin_ctz(candidates);
+            offer(l, t[l], id_of(l), centre_of(l), d);
+        }
+    };
+
+    // The root sphere (id 0), then the root's bound.
+    const glm::vec3 root_centre = source.root_center();
+    const LaneProjection<W> root =
+        project_lanes<W>(r.ox, r.oy, r.oz, r.dx, r.dy, r.dz, splat<W>(root_centre.x),
+                         splat<W>(root_centre.y), splat<W>(root_centre.z));
+    offer_sphere(
+        root, splat<W>(source.depth(0).radius_sq), traced_bits, [](int) { return Id(0); },
+        [&](int) { return root_centre; }, 0);
+    if (source.level() > 1) {
+        const LaneSpan<W> span = ball_span_lanes<W>(root, splat<W>(source.depth(0).bound_sq));
+        visiting = mask_bits<W>(traced & (span.entry < closest) & (span.exit > tnear)) &
+                   traced_bits & ~finished;
+    }
+
+    if (visiting) {
+        // step() on the root's family (depth 1), a ray per lane.
+        const auto family = source.open(source.root(), 0);
+        const auto& child = source.depth(1);
+        const bool inner = 2 < source.level();
+        if constexpr (Count) {
+            const auto rays = static_cast<std::uint64_t>(__builtin_popcount(visiting));
+            counts->nodes += rays;
+            counts->sphere_tests += 9 * rays;
+            if (inner) counts->bound_tests += 9 * rays;
+        }
+        const Floats<W> radius_sq = splat<W>(child.radius_sq);
+        LaneProjection<W> proj[9];
+        for (int j = 0; j < 9; ++j) {
+            const glm::vec3 c = family.centre(j);
+            proj[j] = project_lanes<W>(r.ox, r.oy, r.oz, r.dx, r.dy, r.dz, splat<W>(c.x),
+                                       splat<W>(c.y), splat<W>(c.z));
+            const Id id = family.first_id + Id(j) * child.id_step;
+            offer_sphere(
+                proj[j], radius_sq, visiting, [&](int) { return id; }, [&](int) { return c; },
+                1);
+        }
+        if (inner) {
+            const Floats<W> bound_sq = splat<W>(child.bound_sq);
+            for (int j = 0; j < 9; ++j) {
+                const Floats<W> disc = bound_sq - proj[j].miss_sq;
+                unsigned meets =
+                    segment_meets_ball_bits<W>(proj[j], disc, tnear, closest) & visiting;
+                if (!meets) continue;
+                const auto node = family.child(j);
+                source.prefetch(node);
+                for (; meets; meets &= meets - 1) {
+                    const int l = __builtin_ctz(meets);
+                    push_sorted(g.stack[l], 0, g.top[l],
+                                Entry{proj[j].along[l], disc[l], node, 1});
+                }
+            }
+        }
+    }
+
+    if constexpr (Source::kGathers) {
+        // The second visit: each ray's next pop, the nearest root child (the top of its
+        // stack), unless it lies beyond the closest hit (then the walk drops it itself).
+        unsigned second = 0;
+        Floats<W> key = splat<W>(0.0f), key_disc = splat<W>(0.0f);
+        typename Source::Node nodes[W];
+        for (unsigned lanes = visiting; lanes; lanes &= lanes - 1) {
+            const int l = __builtin_ctz(lanes);
+            if (g.top[l] == 0) continue;
+            const Entry& e = g.stack[l][g.top[l] - 1];
+            key[l] = e.along, key_disc[l] = e.disc, nodes[l] = e.node;
+            second |= 1u << l;
+        }
+        const Floats<W> to_far = key - closest;
+        second &= ~(cmp_bits<Cmp::kGt, W>(to_far, splat<W>(0.0f)) &
+                    cmp_bits<Cmp::kGt, W>(to_far * to_far, key_disc));
+        if (second) {
+            int base[W];
+            for (unsigned lanes = second; lanes; lanes &= lanes - 1) {
+                const int l = __builtin_ctz(lanes);
+                base[l] = --g.top[l];  // popped: its children go above the rest
+            }
+            const auto& child = source.depth(2);
+            const bool inner = 3 < source.level();
+            if constexpr (Count) {
+                const auto rays = static_cast<std::uint64_t>(__builtin_popcount(second));
+                counts->nodes += rays;
+                counts->sphere_tests += 9 * rays;
+                if (inner) counts->bound_tests += 9 * rays;
+            }
+            const auto families = source.template open_lanes<W>(nodes, second, 1);
+            const Floats<W> radius_sq = splat<W>(child.radius_sq);
+            LaneProjection<W> proj[9];
+            for (int k = 0; k < 9; ++k) {
+                Floats<W> x, y, z;
+                families.centre(k, x, y, z);
+                proj[k] = project_lanes<W>(r.ox, r.oy, r.oz, r.dx, r.dy, r.dz, x, y, z);
+                unsigned lanes = second;
+                offer_sphere(
+                    proj[k], radius_sq, lanes,
+                    [&](int l) { return families.first_id(l) + Id(k) * child.id_step; },
+                    [&](int l) { return glm::vec3(x[l], y[l], z[l]); }, 2);
+                if constexpr (AnyHit) second &= visiting;
+            }
+            if (inner) {
+                const Floats<W> bound_sq = splat<W>(child.bound_sq);
+                for (int k = 0; k < 9; ++k) {
+                    const Floats<W> disc = bound_sq - proj[k].miss_sq;
+                    unsigned meets =
+                        segment_meets_ball_bits<W>(proj[k], disc, tnear, closest) & second;
+                    for (; meets; meets &= meets - 1) {
+                        const int l = __builtin_ctz(meets);
+                        const auto node = families.child(l, k);
+                        source.prefetch(node);
+                        push_sorted(g.stack[l], base[l], g.top[l],
+                                    Entry{proj[k].along[l], disc[l], node, 2});
+                    }
+                }
+            }
+        }
+    }
+
+    for (int l = 0; l < W; ++l) {
+        g.closest[l] = closest[l];
+        if (g.top[l] == 0) finished |= 1u << l;
+    }
+    g.finished = finished | ~visiting;  // an any-hit walk's hit took its lane from visiting
+}
+
+}  // namespace sphereflake::SPHEREFLAKE_ISA_NS

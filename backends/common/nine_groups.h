@@ -1,0 +1,79 @@
+#pragma once
+// The group loop of the 9-ary layouts, written once: rays are converted a group (one
+// packet's worth) at a time, each group walked as a packet (nine_packet.h) or ray by ray
+// from the group's shared first visits (nine_group_start.h, nine_single.h) as the scene's
+// rule says (ray_coherence.h), and the answers reported per group in FoundLanes. A layout
+// names its family source and its packet hit rule (packet_sinks.h); nothing else differs.
+// Per-ISA code.
+
+#include <algorithm>
+#include <span>
+
+#include "backends/common/group_queries.h"
+#include "backends/common/nine_group_start.h"
+#include "backends/common/nine_packet.h"
+#include "backends/common/nine_single.h"
+#include "backends/common/ray_coherence.h"
+#include "backends/common/walk_options.h"
+#include "core/flake_bounds.h"
+
+namespace sphereflake::SPHEREFLAKE_ISA_NS {
+
+/// The walk of one scene for GroupQueries. `Source` is made from the scene (Source{&s} or
+/// Source(s)); `PacketHits` is LaneHits<W> or ScalarHits<W, Id>.
+template <typename Scene, typename Source, typename PacketHits>
+struct NineWalk {
+    static constexpr int W = kWidth;
+    using Id = typename Source::Id;
+    const Scene& s;
+
+    template <bool AnyHit, bool Count, typename Result>
+    void groups(std::span<const Ray> rays, Result&& result, TraversalCounts* counts) const {
+        for (std::size_t k0 = 0; k0 < rays.size(); k0 += W) {
+            const int n = static_cast<int>(std::min<std::size_t>(W, rays.size() - k0));
+            UInts<W> ignore32;  // the stored layouts' narrowed ids
+            const RayLanes<W> lanes = load_rays<W>(rays.data() + k0, n, ignore32);
+            const FloatRayLanes<W> frays =
+                to_float_rays<W>(lanes, ignore32, n, kFlakeSceneBall);
+            Id ignore[W];  // every bit of each ray's ignored sphere
+            for (int l = 0; l < n; ++l) ignore[l] = static_cast<Id>(rays[k0 + l].ignore_sphere);
+            FoundLanes<W, Id> found;
+            const auto depth_of = [&](int d) -> const auto& {
+                return s.depths[std::size_t(d)];
+            };
+            if (walks_as_packet<W>(s.rule, frays)) {
+                Source source(s);
+                PacketHits hits = make_hits(frays, ignore);
+                walk_packet<AnyHit, Count>(source, frays, hits, counts);
+                hits.template write<!AnyHit && !Count>(found, n, depth_of);
+            } else {
+                GroupStart<W, Source> start;
+                start.source = Source(s);
+                start_group<AnyHit, Count>(start, frays, ignore, counts);
+                FloatRay single[W];
+                for (int l = 0; l < n; ++l) single[l] = frays.ray(l);
+                const auto done = [&](int l, const WalkFound<Id>& f) {
+                    found.t[l] = f.t;
+                    found.id[l] = f.id;
+                    if constexpr (!AnyHit && !Count)
+                        if (f.id != f.kNone) found.set_sphere(l, f.centre, depth_of(f.depth));
+                };
+                with_in_flight(s.in_flight, [&](auto flight) {
+                    walk_interleaved<AnyHit, Count, decltype(flight)::value, Source>(
+                        single, ignore, n, start, counts, done);
+                });
+            }
+            result(k0, lanes, frays, found);
+        }
+    }
+
+  private:
+    static PacketHits make_hits(const FloatRayLanes<W>& frays, const Id* ignore) {
+        if constexpr (std::is_constructible_v<PacketHits, const FloatRayLanes<W>&>)
+            return PacketHits(frays);
+        else
+            return PacketHits(ignore);
+    }
+};
+
+}  // namespace sphereflake::SPHEREFLAKE_ISA_NS
