@@ -10,7 +10,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "backends/common/ray_lanes.h"
+#include "backends/common/double_lanes.h"
 #include "core/flake_ring.h"
 #include "core/ray.h"
 
@@ -40,7 +40,7 @@ template <typename OnChunk>
         Doubles x, y, z;
         detail::child_direction_lanes(
             axis, frame, chunk<Doubles>(ring.lift, c), chunk<Doubles>(ring.sin, c),
-            chunk<Doubles>(ring.cos, c), [](Doubles v) { return sqrt_lanes(v); }, x, y, z);
+            chunk<Doubles>(ring.cos, c), [](Doubles v) { return sqrt_doubles(v); }, x, y, z);
         const Doubles cx = detail::child_center_lanes(center.x, x, distance),
                       cy = detail::child_center_lanes(center.y, y, distance),
                       cz = detail::child_center_lanes(center.z, z, distance);

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <span>
 
-#include "backends/common/ray_lanes.h"
+#include "backends/common/found_lanes.h"
 #include "core/backend.h"
 
 namespace sphereflake::SPHEREFLAKE_ISA_NS {

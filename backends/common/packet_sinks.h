@@ -11,7 +11,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "backends/common/ray_lanes.h"
+#include "backends/common/found_lanes.h"
 
 namespace sphereflake::SPHEREFLAKE_ISA_NS {
 

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <cstdint>
 
+#include "backends/common/double_lanes.h"
 #include "backends/common/family_lanes.h"
 #include "backends/common/family_visit.h"
-#include "backends/common/ray_lanes.h"
 #include "backends/common/sphere_lanes.h"
 #include "backends/flake-procedural/procedural_scene.h"
 
