@@ -71,6 +71,34 @@ void start_group(GroupStart<W, Source>& g, const FloatRayLanes<W>& r,
         }
     };
 
+    // A family visit by each ray of `lanes`, counted as SingleWalker::step() counts one.
+    const auto count_visits = [&](unsigned lanes, bool inner) {
+        if constexpr (Count) {
+            const auto rays = static_cast<std::uint64_t>(__builtin_popcount(lanes));
+            counts->nodes += rays;
+            counts->sphere_tests += 9 * rays;
+            if (inner) counts->bound_tests += 9 * rays;
+        }
+    };
+
+    // The child bounds each ray of `lanes` meets (against its closest hit after the family's
+    // spheres), pushed as step() pushes them: in child order, above base_of(l).
+    const auto push_bounds = [&](const LaneProjection<W>* proj, float bound, unsigned lanes,
+                                 auto&& node_of, auto&& base_of, int d) {
+        const Floats<W> bound_sq = splat<W>(bound);
+        for (int j = 0; j < 9; ++j) {
+            const Floats<W> disc = bound_sq - proj[j].miss_sq;
+            unsigned meets = segment_meets_ball_bits<W>(proj[j], disc, tnear, closest) & lanes;
+            for (; meets; meets &= meets - 1) {
+                const int l = __builtin_ctz(meets);
+                const auto node = node_of(l, j);
+                source.prefetch(node);
+                push_sorted(g.stack[l], base_of(l), g.top[l],
+                            Entry{proj[j].along[l], disc[l], node, d});
+            }
+        }
+    };
+
     // The root sphere (id 0), then the root's bound.
     const glm::vec3 root_centre = source.root_center();
     const LaneProjection<W> root =
@@ -90,12 +118,7 @@ void start_group(GroupStart<W, Source>& g, const FloatRayLanes<W>& r,
         const auto family = source.open(source.root(), 0);
         const auto& child = source.depth(1);
         const bool inner = 2 < source.level();
-        if constexpr (Count) {
-            const auto rays = static_cast<std::uint64_t>(__builtin_popcount(visiting));
-            counts->nodes += rays;
-            counts->sphere_tests += 9 * rays;
-            if (inner) counts->bound_tests += 9 * rays;
-        }
+        count_visits(visiting, inner);
         const Floats<W> radius_sq = splat<W>(child.radius_sq);
         LaneProjection<W> proj[9];
         for (int j = 0; j < 9; ++j) {
@@ -107,22 +130,10 @@ void start_group(GroupStart<W, Source>& g, const FloatRayLanes<W>& r,
                 proj[j], radius_sq, visiting, [&](int) { return id; }, [&](int) { return c; },
                 1);
         }
-        if (inner) {
-            const Floats<W> bound_sq = splat<W>(child.bound_sq);
-            for (int j = 0; j < 9; ++j) {
-                const Floats<W> disc = bound_sq - proj[j].miss_sq;
-                unsigned meets =
-                    segment_meets_ball_bits<W>(proj[j], disc, tnear, closest) & visiting;
-                if (!meets) continue;
-                const auto node = family.child(j);
-                source.prefetch(node);
-                for (; meets; meets &= meets - 1) {
-                    const int l = __builtin_ctz(meets);
-                    push_sorted(g.stack[l], 0, g.top[l],
-                                Entry{proj[j].along[l], disc[l], node, 1});
-                }
-            }
-        }
+        if (inner)
+            push_bounds(
+                proj, child.bound_sq, visiting, [&](int, int j) { return family.child(j); },
+                [](int) { return 0; }, 1);
     }
 
     if constexpr (Source::kGathers) {
@@ -149,12 +160,7 @@ void start_group(GroupStart<W, Source>& g, const FloatRayLanes<W>& r,
             }
             const auto& child = source.depth(2);
             const bool inner = 3 < source.level();
-            if constexpr (Count) {
-                const auto rays = static_cast<std::uint64_t>(__builtin_popcount(second));
-                counts->nodes += rays;
-                counts->sphere_tests += 9 * rays;
-                if (inner) counts->bound_tests += 9 * rays;
-            }
+            count_visits(second, inner);
             const auto families = source.template open_lanes<W>(nodes, second, 1);
             const Floats<W> radius_sq = splat<W>(child.radius_sq);
             LaneProjection<W> proj[9];
@@ -169,21 +175,11 @@ void start_group(GroupStart<W, Source>& g, const FloatRayLanes<W>& r,
                     [&](int l) { return glm::vec3(x[l], y[l], z[l]); }, 2);
                 if constexpr (AnyHit) second &= visiting;
             }
-            if (inner) {
-                const Floats<W> bound_sq = splat<W>(child.bound_sq);
-                for (int k = 0; k < 9; ++k) {
-                    const Floats<W> disc = bound_sq - proj[k].miss_sq;
-                    unsigned meets =
-                        segment_meets_ball_bits<W>(proj[k], disc, tnear, closest) & second;
-                    for (; meets; meets &= meets - 1) {
-                        const int l = __builtin_ctz(meets);
-                        const auto node = families.child(l, k);
-                        source.prefetch(node);
-                        push_sorted(g.stack[l], base[l], g.top[l],
-                                    Entry{proj[k].along[l], disc[l], node, 2});
-                    }
-                }
-            }
+            if (inner)
+                push_bounds(
+                    proj, child.bound_sq, second,
+                    [&](int l, int k) { return families.child(l, k); },
+                    [&](int l) { return base[l]; }, 2);
         }
     }
 
