@@ -14,13 +14,7 @@ namespace sphereflake::SPHEREFLAKE_ISA_NS {
 /// Doubles in one register of the variant: 8 with AVX-512, 4 with AVX2, 2 with SSE2. The
 /// double arithmetic runs a register at a time: GCC splits wider generic vectors, but lowers
 /// some of their operations (selects) lane by lane, which measured slower than scalar code.
-#if defined(__AVX512F__)
-inline constexpr int kDoubleWidth = 8;
-#elif defined(__AVX__)
-inline constexpr int kDoubleWidth = 4;
-#else
-inline constexpr int kDoubleWidth = 2;
-#endif
+inline constexpr int kDoubleWidth = kWidth / 2;  // a register of floats holds kWidth
 
 typedef double Doubles __attribute__((vector_size(kDoubleWidth * sizeof(double))));
 typedef std::int64_t Longs __attribute__((vector_size(kDoubleWidth * sizeof(std::int64_t))));
