@@ -7,9 +7,7 @@
 
 #include "backends/bruteforce/bruteforce.h"
 #include "backends/bvh/bvh2.h"
-#include "backends/bvh/bvh_options.h"
 #include "backends/bvh/bvh_wide.h"
-#include "backends/common/isa.h"
 #include "backends/embree/embree_backend.h"
 #include "backends/flake-procedural/flake_procedural.h"
 #include "backends/flake-wide/flake_wide.h"
@@ -43,9 +41,32 @@ BackendInfo embree_entry(std::string key, std::string description, std::string o
                        &B::estimate_bytes, std::move(create),      std::move(oracle)};
 }
 
+/// An entry for a SIMD layout `B` (a LayoutBackend, backends/common/layout_backend.h): it is
+/// made from the key and its options, and the description gains the options every such
+/// layout takes (the ISA in use and those this CPU runs), as `sphereflake backends` lists
+/// them.
+template <typename B>
+BackendInfo layout_entry(std::string key, std::string description, int max_level,
+                         std::string oracle = "bruteforce") {
+    auto create = [key](const std::string& options) -> std::unique_ptr<Backend> {
+        return std::make_unique<B>(key, options);
+    };
+    BackendInfo info{std::move(key),    description + "; " + B::options_summary(),
+                     max_level,         &B::estimate_bytes,
+                     std::move(create), std::move(oracle)};
+    info.variant_options = B::variant_options();
+    return info;
+}
+
 /// `info` with compare's tolerance against the default backend.
 BackendInfo with_tolerance(BackendInfo info, CompareTolerance tolerance) {
     info.tolerance_vs_default = tolerance;
+    return info;
+}
+
+/// `info` with the reason its levels stop at max_level.
+BackendInfo with_level_reason(BackendInfo info, std::string reason) {
+    info.max_level_reason = std::move(reason);
     return info;
 }
 
@@ -59,40 +80,23 @@ std::pair<std::string_view, std::string> split_spec(std::string_view spec) {
 
 std::span<const BackendInfo> backend_registry() {
     static const std::vector<BackendInfo> registry = {
-        BackendInfo{
-            "flake-wide",
-            "the flake's 9-ary tree, 9 children a family in SIMD lanes (12 bytes/sphere), "
-            "nearest first (default); isa=" +
-                std::string(isa_name(best_isa())) + " (this CPU: " + supported_isa_names() +
-                "), walk=auto|single|packet",
-            kMaxFlakeLevel, &FlakeWide::estimate_bytes,
-            [](const std::string& options) -> std::unique_ptr<Backend> {
-                return std::make_unique<FlakeWide>(options);
-            },
-            "bruteforce"},
-        BackendInfo{
-            "flake-procedural",
-            "no spheres stored: the 9-ary tree walked nearest first, each family placed "
-            "during the walk with the generator's double arithmetic (bit-identical to "
-            "skiparray; levels 1-" +
-                std::to_string(kMaxProceduralLevel) +
-                ", 64-bit ids); isa=" + std::string(isa_name(best_isa())) +
-                " (this CPU: " + supported_isa_names() + ")",
-            kMaxProceduralLevel, &FlakeProcedural::estimate_bytes,
-            [](const std::string& options) -> std::unique_ptr<Backend> {
-                return std::make_unique<FlakeProcedural>(options);
-            },
-            "bruteforce", std::nullopt, "flake-procedural's float centres can separate"},
-        BackendInfo{"skiparray",
-                    "stackless skip-array walk in float: 16-byte nodes, tight per-depth "
-                    "bounds, robust sphere test; isa=" +
-                        std::string(isa_name(best_isa())) +
-                        " (this CPU: " + supported_isa_names() + ")",
-                    kMaxFlakeLevel, &SkipArray::estimate_bytes,
-                    [](const std::string& options) -> std::unique_ptr<Backend> {
-                        return std::make_unique<SkipArray>(options);
-                    },
-                    "bruteforce"},
+        layout_entry<FlakeWide>("flake-wide",
+                                "the flake's 9-ary tree, 9 children a family in SIMD lanes "
+                                "(12 bytes/sphere), nearest first (default)",
+                                kMaxFlakeLevel),
+        with_level_reason(
+            layout_entry<FlakeProcedural>(
+                "flake-procedural",
+                "no spheres stored: the 9-ary tree walked nearest first, each family placed "
+                "during the walk with the generator's double arithmetic (bit-identical to "
+                "skiparray; levels 1-" +
+                    std::to_string(kMaxProceduralLevel) + ", 64-bit ids)",
+                kMaxProceduralLevel),
+            "flake-procedural's float centres can separate"),
+        layout_entry<SkipArray>("skiparray",
+                                "stackless skip-array walk in float: 16-byte nodes, tight "
+                                "per-depth bounds, robust sphere test",
+                                kMaxFlakeLevel),
         // Differs from the default backend (bit-identical to skiparray) by design: double
         // arithmetic, the 2005 shadow rule. Pixels over 16/255 (the float budget of
         // reproducibility.md), measured with `compare --backends skiparray,skiparray-2005`
@@ -117,18 +121,19 @@ std::span<const BackendInfo> backend_registry() {
                                                    "instead)",
                                                    ""),
                        {0.0627, 0.01}),
-        bvh::registry_entry<bvh::Bvh2>(
+        layout_entry<bvh::Bvh2>(
             "bvh2",
-            "generic binary SAH BVH built by Embree's builder, 32-byte nodes, "
-            "walked nearest child first (the flake-agnostic control)"),
-        bvh::registry_entry<bvh::Bvh4>(
-            "bvh4",
-            "generic 4-wide SAH BVH built by Embree's builder, SoA boxes tested "
-            "in 4 lanes"),
-        bvh::registry_entry<bvh::Bvh8>(
-            "bvh8",
-            "generic 8-wide SAH BVH built by Embree's builder, SoA boxes tested "
-            "in 8 lanes"),
+            "generic binary SAH BVH built by Embree's builder, 32-byte "
+            "nodes, walked nearest child first (the flake-agnostic control)",
+            bvh::kMaxBvhLevel),
+        layout_entry<bvh::Bvh4>("bvh4",
+                                "generic 4-wide SAH BVH built by Embree's builder, SoA boxes "
+                                "tested in 4 lanes",
+                                bvh::kMaxBvhLevel),
+        layout_entry<bvh::Bvh8>("bvh8",
+                                "generic 8-wide SAH BVH built by Embree's builder, SoA boxes "
+                                "tested in 8 lanes",
+                                bvh::kMaxBvhLevel),
         entry<BruteForceFloat>("bruteforce",
                                "every sphere for every ray, robust float test (oracle; "
                                "levels 1-5)",
@@ -163,6 +168,20 @@ std::string check_backend_spec(std::string_view spec) {
     } catch (const std::invalid_argument& e) {
         return e.what();
     }
+}
+
+std::vector<std::string> variant_specs(const BackendInfo& info) {
+    if (info.variant_options.empty()) return {};
+    std::vector<std::string> specs = {""};
+    for (const std::vector<std::string>& axis : info.variant_options) {
+        std::vector<std::string> longer;
+        for (const std::string& spec : specs)
+            for (const std::string& option : axis)
+                longer.push_back(spec.empty() ? option : spec + "," + option);
+        specs = std::move(longer);
+    }
+    for (std::string& spec : specs) spec = info.key + ":" + spec;
+    return specs;
 }
 
 std::string backend_keys() {

@@ -4,6 +4,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/backend.h"
 
@@ -22,6 +23,10 @@ std::unique_ptr<Backend> create_backend(std::string_view spec);
 /// The message create_backend() would throw for `spec`, or "" when it is good. Cheap: no
 /// backend is built.
 std::string check_backend_spec(std::string_view spec);
+
+/// "key:isa=sse2,walk=single", ...: a spec for every combination of `info`'s variant options
+/// (each compiled variant this CPU runs), none for a backend with one variant.
+std::vector<std::string> variant_specs(const BackendInfo& info);
 
 /// "a, b, c": the known keys, for error messages.
 std::string backend_keys();

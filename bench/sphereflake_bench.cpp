@@ -189,23 +189,24 @@ benchmark::internal::Benchmark* with_spread(benchmark::internal::Benchmark* b) {
         });
 }
 
-/// --variants: also flake-wide with each walk forced and at each narrower ISA this CPU runs
-/// (the rows docs/layouts.md compares walks and ISAs with). Off by default: they double the
-/// suite's time.
+/// --variants: also every layout's variants the registry lists (BackendInfo::variant_options:
+/// each narrower ISA this CPU runs, each walk forced), one option at a time, and flake-wide's
+/// flight= counts (the rows docs/layouts.md compares walks and ISAs with). Off by default:
+/// they more than double the suite's time.
 bool g_variants = false;
 
-/// Every registry key (and, with --variants, the flake-wide variants).
+/// Every registry key (and, with --variants, the variants).
 std::vector<std::string> bench_specs() {
     std::vector<std::string> specs;
     for (const BackendInfo& info : backend_registry()) specs.push_back(info.key);
     if (!g_variants) return specs;
-    specs.push_back("flake-wide:walk=single");
-    specs.push_back("flake-wide:walk=packet");
+    const std::string widest = "isa=" + std::string(isa_name(best_isa()));  // the key's own
+    for (const BackendInfo& info : backend_registry())
+        for (const std::vector<std::string>& axis : info.variant_options)
+            for (const std::string& option : axis)
+                if (option != widest) specs.push_back(info.key + ":" + option);
     for (const char* f : {"1", "2", "8"})
         specs.push_back(std::string("flake-wide:flight=") + f);
-    for (Isa isa : {Isa::kAvx2, Isa::kSse2})
-        if (isa != best_isa() && cpu_supports(isa))
-            specs.push_back("flake-wide:isa=" + std::string(isa_name(isa)));
     return specs;
 }
 
@@ -278,8 +279,8 @@ int main(int argc, char** argv) {
                 "sphereflake_bench [--image=N] [--variants] [Google Benchmark flags]\n"
                 "  --image=N   side of the primary view, %d to %d (default 1024, 4 spp);\n"
                 "              random rays are N^2. Recorded in the JSON context.\n"
-                "  --variants  also flake-wide with each walk forced and at each narrower\n"
-                "              ISA this CPU runs.\n\n",
+                "  --variants  also every layout at each narrower ISA this CPU runs and with\n"
+                "              each walk forced, and flake-wide's flight= counts.\n\n",
                 sb::kMinImage, sb::kMaxImage);
         listing |= arg.rfind("--benchmark_list_tests", 0) == 0 &&
                    arg != "--benchmark_list_tests=false";

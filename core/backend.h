@@ -9,6 +9,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/ray.h"
 
@@ -110,6 +111,12 @@ struct BackendInfo {
     /// than ..." (flake-procedural: "flake-procedural's float centres can separate"); empty:
     /// the plain "takes levels 1 to N".
     std::string max_level_reason = "";
+    /// The options that force each variant compiled in (backends/common/layout_options.h),
+    /// one list per axis: {{"isa=sse2", "isa=avx2", "isa=avx512"}, {"walk=single",
+    /// "walk=packet"}} for a layout with walks on a CPU that runs all three ISAs. Empty for a
+    /// backend with one variant. The tests cover every combination (variant_specs(),
+    /// backends/registry.h), sphereflake_bench --variants each option.
+    std::vector<std::vector<std::string>> variant_options = {};
 };
 
 /// The one-line complaint about `level` for the backend `spec` (an entry's key, maybe with

@@ -28,6 +28,7 @@ add_executable(sphereflake_test
     heatmap_cli_test.cpp
     image_io_test.cpp
     large_array_test.cpp
+    layout_variants_test.cpp
     output_integrity_test.cpp
     stop_signal_test.cpp
     numbers_test.cpp

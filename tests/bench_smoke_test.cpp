@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "backends/common/isa.h"
 #include "backends/registry.h"
 #include "tests/cli_runner.h"
 #include "tests/test_support.h"
@@ -66,6 +67,31 @@ TEST(BenchSmoke, EveryBackendAppearsWithItsCounters) {
     EXPECT_EQ(context["image_side"], "32");
     EXPECT_EQ(context["rays_primary"], "4096");
     EXPECT_EQ(context["rays_random"], "1024");
+    std::filesystem::remove_all(dir);
+}
+
+// --variants adds every variant the registry lists for a layout, one option at a time (the
+// widest ISA is the key's own row), without running them here.
+TEST(BenchSmoke, VariantsCoverEveryLayoutsIsaAndWalk) {
+    const std::filesystem::path dir = test::make_temp_dir();
+    const std::string command =
+        std::string(SPHEREFLAKE_BENCH) +
+        " --variants --benchmark_list_tests --benchmark_filter=level:3 > " +
+        (dir / "list").string();
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    const std::string list = test::read_text(dir / "list");
+    const std::string widest = "isa=" + std::string(isa_name(best_isa()));
+    int layouts = 0;
+    for (const BackendInfo& info : backend_registry()) {
+        layouts += !info.variant_options.empty();
+        for (const auto& axis : info.variant_options)
+            for (const std::string& option : axis) {
+                const std::string trace = "BM_Trace/" + info.key + ":" + option + "/level:3/";
+                EXPECT_EQ(list.find(trace) == std::string::npos, option == widest) << trace;
+            }
+    }
+    EXPECT_EQ(layouts, 6);  // flake-wide, flake-procedural, skiparray, bvh2, bvh4, bvh8
+    EXPECT_NE(list.find("BM_Trace/flake-wide:flight=1/level:3/"), std::string::npos);
     std::filesystem::remove_all(dir);
 }
 

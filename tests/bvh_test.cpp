@@ -7,7 +7,6 @@
 #include "backends/bvh/bvh_nodes.h"
 #include "backends/common/isa.h"
 #include "backends/registry.h"
-#include "tests/bvh_specs.h"
 #include "tests/random_rays.h"
 #include "tests/test_support.h"
 
@@ -37,40 +36,22 @@ TEST(Bvh, EveryWidthIsBitIdenticalToSkipArray) {
 }
 
 // Every ISA's walk (bvh8: two SSE quads with SSE2, one 8-lane register with AVX2 and AVX-512)
-// rounds as scalar code: the same picture at every ISA the machine runs, bvh8 up to level 8.
+// rounds as scalar code: the same picture at every ISA the machine runs (levels 1-6 for
+// every layout: layout_variants_test.cpp), bvh8 up to level 8.
 TEST(Bvh, EveryIsaIsBitIdenticalToSkipArray) {
-    for (int level = 1; level <= 6; ++level) {
-        const View view{96, 72, 4};
-        const Image ours = test::render_with("skiparray", level, view);
-        for (const std::string& spec : test::bvh_isa_specs())
-            expect_same_picture(ours, test::render_with(spec, level, view),
-                                spec + " level " + std::to_string(level));
-    }
     const View view{96, 96, 1};
     const Image ours = test::render_with("skiparray", 8, view);
-    for (const std::string& spec : test::bvh_isa_specs({"bvh8"}))
-        if (spec != "bvh8:isa=" + std::string(isa_name(best_isa())))  // the test above has it
+    for (const std::string& spec : test::variant_specs("bvh8"))
+        if (spec != "bvh8:isa=" + std::string(isa_name(best_isa())))  // EveryWidth has it
             expect_same_picture(ours, test::render_with(spec, 8, view), spec + " level 8");
 }
 
-// The ISA in use is the widest the CPU runs unless the spec forces one; one the CPU lacks,
-// or a name that is none, is bad input naming what is allowed.
-TEST(Bvh, IsaIsChosenAndReported) {
-    for (const char* key : kKeys) {
-        EXPECT_EQ(create_backend(key)->isa(), isa_name(best_isa())) << key;
-        for (const std::string& spec : test::bvh_isa_specs({key}))
-            EXPECT_EQ(create_backend(spec)->isa(), spec.substr(spec.find('=') + 1)) << spec;
-    }
+// A spec forces the ISA among the builder's settings; one the CPU lacks, or a name that is
+// none, is bad input naming what is allowed (for every layout: layout_variants_test.cpp).
+TEST(Bvh, IsaIsChosenAmongBuilderSettings) {
     EXPECT_EQ(create_backend("bvh4:leaf=2,isa=sse2,cost=2")->isa(), "sse2");
-    EXPECT_NE(check_backend_spec("bvh8:isa=neon").find("allowed: sse2, avx2, avx512"),
+    EXPECT_NE(check_backend_spec("bvh8:leaf=2,isa=neon").find("allowed: sse2, avx2, avx512"),
               std::string::npos);
-    for (Isa isa : {Isa::kAvx2, Isa::kAvx512}) {
-        if (!cpu_supports(isa)) {
-            EXPECT_NE(check_backend_spec("bvh8:isa=" + std::string(isa_name(isa)))
-                          .find("this CPU lacks it"),
-                      std::string::npos);
-        }
-    }
 }
 
 // Leaf sizes and SAH costs change the tree, never the answer.

@@ -1,7 +1,9 @@
 // Every backend against its oracle on seeded random rays: the same sphere at the same
-// distance for closest hits, the same answer for any-hit queries.
+// distance for closest hits, the same answer for any-hit queries; every variant of a layout
+// (each ISA, each walk) as the registry lists them.
 
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -9,8 +11,6 @@
 #include <tbb/parallel_for.h>
 
 #include "backends/registry.h"
-#include "tests/bvh_specs.h"
-#include "tests/flake_wide_specs.h"
 #include "tests/random_rays.h"
 #include "tests/test_support.h"
 
@@ -38,84 +38,106 @@ std::string describe(const Ray& r) {
     return text;
 }
 
+/// The backends checked against one oracle pass: an entry's key and every variant of it
+/// (backends/registry.h variant_specs()), and any builder settings checked at that level.
 struct ConformanceCase {
     std::string key;
     int level;
+    std::vector<std::string> specs;
 };
 
 void PrintTo(const ConformanceCase& c, std::ostream* os) {
-    *os << c.key << ", level " << c.level;
+    *os << c.key << ", level " << c.level << ", " << c.specs.size() << " specs";
 }
 
 class ConformanceTest : public testing::TestWithParam<ConformanceCase> {};
 
 TEST_P(ConformanceTest, MatchesOracleOnRandomRays) {
-    const auto& [key, level] = GetParam();
+    const auto& [key, level, specs] = GetParam();
     const BackendInfo* info = find_backend(key);
-    const auto backend = test::build_backend(key, level);
     const auto oracle = test::build_backend(info->oracle, level);
+    std::vector<std::unique_ptr<Backend>> backends;
+    for (const std::string& spec : specs) backends.push_back(test::build_backend(spec, level));
 
     for (const test::RayOrigins origins : kAllOrigins) {
         const std::uint64_t seed = kSeed + 1000 * level + static_cast<int>(origins);
         const std::vector<Ray> rays =
             test::random_rays(origins, kRaysPerLevel / std::size(kAllOrigins), seed, level);
-        std::vector<Hit> got(rays.size()), want(rays.size());
-        std::vector<std::uint8_t> got_any(rays.size()), want_any(rays.size());
+        // The oracle is what takes the time: its answers once for every spec.
+        std::vector<Hit> want(rays.size());
+        std::vector<std::uint8_t> want_any(rays.size());
         in_chunks(rays.size(), [&](std::size_t b, std::size_t e) {
             const std::span<const Ray> chunk(rays.data() + b, e - b);
-            backend->intersect(chunk, std::span(got).subspan(b, e - b));
             oracle->intersect(chunk, std::span(want).subspan(b, e - b));
-            backend->occluded(chunk, std::span(got_any).subspan(b, e - b));
             oracle->occluded(chunk, std::span(want_any).subspan(b, e - b));
         });
-        std::size_t failures = 0, hits = 0;
-        for (std::size_t i = 0; i < rays.size() && failures < 5; ++i) {
-            hits += want[i].hit();
-            const bool same = got[i].sphere == want[i].sphere &&
-                              (!want[i].hit() || got[i].t == want[i].t) &&
-                              got_any[i] == want_any[i];
-            if (same) continue;
-            ++failures;
-            ADD_FAILURE() << key << " level " << level << ", " << test::to_string(origins)
-                          << " rays, seed " << seed << ", ray " << i << ": "
-                          << describe(rays[i]) << "\n  closest: got sphere " << got[i].sphere
-                          << " t " << got[i].t << ", oracle " << info->oracle << " sphere "
-                          << want[i].sphere << " t " << want[i].t << "\n  any hit: got "
-                          << int(got_any[i]) << ", oracle " << int(want_any[i]);
-        }
+        std::size_t hits = 0;
+        for (const Hit& h : want) hits += h.hit();
         // The ray sets must exercise hits, not only misses.
         if (origins != test::RayOrigins::kSurface || level > 1) {
             EXPECT_GT(hits, rays.size() / 20) << test::to_string(origins);
         }
+        for (std::size_t s = 0; s < specs.size(); ++s) {
+            const Backend& backend = *backends[s];
+            std::vector<Hit> got(rays.size());
+            std::vector<std::uint8_t> got_any(rays.size());
+            in_chunks(rays.size(), [&](std::size_t b, std::size_t e) {
+                const std::span<const Ray> chunk(rays.data() + b, e - b);
+                backend.intersect(chunk, std::span(got).subspan(b, e - b));
+                backend.occluded(chunk, std::span(got_any).subspan(b, e - b));
+            });
+            std::size_t failures = 0;
+            for (std::size_t i = 0; i < rays.size() && failures < 5; ++i) {
+                const bool same = got[i].sphere == want[i].sphere &&
+                                  (!want[i].hit() || got[i].t == want[i].t) &&
+                                  got_any[i] == want_any[i];
+                if (same) continue;
+                ++failures;
+                ADD_FAILURE() << specs[s] << " level " << level << ", "
+                              << test::to_string(origins) << " rays, seed " << seed << ", ray "
+                              << i << ": " << describe(rays[i]) << "\n  closest: got sphere "
+                              << got[i].sphere << " t " << got[i].t << ", oracle "
+                              << info->oracle << " sphere " << want[i].sphere << " t "
+                              << want[i].t << "\n  any hit: got " << int(got_any[i])
+                              << ", oracle " << int(want_any[i]);
+            }
+        }
     }
 }
 
+/// Specs beyond the ISA and walk variants, checked with their key at one level.
+struct ExtraSpec {
+    const char* key;
+    int level;
+    const char* spec;
+};
+constexpr ExtraSpec kExtraSpecs[] = {
+    // Embree's other query paths hand the callbacks packets and streams.
+    {"embree-user", 4, "embree-user:path=1"},
+    {"embree-user", 4, "embree-user:path=4"},
+    {"embree-user", 4, "embree-user:path=16"},
+    {"embree-user", 4, "embree-user:path=stream"},
+    // The bvh layouts' extremes of leaf size: one sphere a leaf, and sixteen.
+    {"bvh2", 5, "bvh2:leaf=1"},
+    {"bvh4", 5, "bvh4:leaf=16,cost=8"},
+    {"bvh8", 5, "bvh8:leaf=16,cost=4"},
+};
+
+// Every backend with an oracle at levels 1-5, with every variant the registry lists for it
+// (each ISA this machine runs, each walk; the key alone covers the widest ISA and walk=auto).
 std::vector<ConformanceCase> conformance_cases() {
     std::vector<ConformanceCase> cases;
-    for (const BackendInfo& info : backend_registry())
-        if (!info.oracle.empty())
-            for (int level = 1; level <= 5; ++level) cases.push_back({info.key, level});
-    // Embree's other query paths hand the callbacks packets and streams: check them too.
-    for (const char* spec : {"embree-user:path=1", "embree-user:path=4", "embree-user:path=16",
-                             "embree-user:path=stream"})
-        cases.push_back({spec, 4});
-    // flake-wide's walks at every ISA this machine runs (the default spec covers the widest).
-    for (const std::string& spec : test::flake_wide_specs())
-        for (int level = 1; level <= 5; ++level) cases.push_back({spec, level});
-    // flake-procedural's walks at every ISA this machine runs (the registry entry covers
-    // levels 1-5 with the widest; level 4 has three depths of placed families, and keeps the
-    // oracle's time down). walk=packet sees incoherent rays only here.
-    for (const std::string& spec : test::flake_procedural_specs()) cases.push_back({spec, 4});
-    // The bvh layouts' extremes of leaf size: one sphere a leaf, and sixteen.
-    for (const char* spec : {"bvh2:leaf=1", "bvh4:leaf=16,cost=8", "bvh8:leaf=16,cost=4"})
-        cases.push_back({spec, 5});
-    // skiparray's packet walk at every ISA this machine runs.
-    for (const std::string& spec : test::skiparray_specs())
-        for (int level = 1; level <= 5; ++level) cases.push_back({spec, level});
-    // The bvh walks at every ISA this machine runs; level 5 for the lane-wise box tests.
-    for (const std::string& spec : test::bvh_isa_specs())
-        for (int level = 1; level <= (spec.rfind("bvh2", 0) == 0 ? 4 : 5); ++level)
-            cases.push_back({spec, level});
+    for (const BackendInfo& info : backend_registry()) {
+        if (info.oracle.empty()) continue;
+        for (int level = 1; level <= 5; ++level) {
+            ConformanceCase c{info.key, level, {info.key}};
+            for (const std::string& spec : variant_specs(info)) c.specs.push_back(spec);
+            for (const ExtraSpec& extra : kExtraSpecs)
+                if (extra.key == info.key && extra.level == level)
+                    c.specs.push_back(extra.spec);
+            cases.push_back(std::move(c));
+        }
+    }
     return cases;
 }
 
@@ -127,6 +149,17 @@ INSTANTIATE_TEST_SUITE_P(Registry, ConformanceTest, testing::ValuesIn(conformanc
                                  if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                              return name;
                          });
+
+// Each case holds its key's variants, and every extra spec lands in a case (a key with an
+// oracle, a level that is checked), so that none is dropped unnoticed.
+TEST(Conformance, EveryVariantAndExtraSpecIsChecked) {
+    std::size_t pairs = 0;
+    for (const ConformanceCase& c : conformance_cases()) pairs += c.specs.size();
+    std::size_t variants = 0;
+    for (const BackendInfo& info : backend_registry())
+        if (!info.oracle.empty()) variants += 5 * (1 + variant_specs(info).size());
+    EXPECT_EQ(pairs, variants + std::size(kExtraSpecs));
+}
 
 // Rays with NaN or infinite parts are misses everywhere, and nothing crashes.
 TEST(Conformance, NonFiniteRaysMissInEveryBackend) {
@@ -141,21 +174,26 @@ TEST(Conformance, NonFiniteRaysMissInEveryBackend) {
         {eye, ahead, nan, kInfinity},
         {eye, glm::dvec3(0.0)},
     };
+    std::vector<std::string> specs;
     for (const BackendInfo& info : backend_registry()) {
-        const auto backend = test::build_backend(info.key, 3);
+        specs.push_back(info.key);
+        for (const std::string& spec : variant_specs(info)) specs.push_back(spec);
+    }
+    for (const std::string& spec : specs) {
+        const auto backend = test::build_backend(spec, 3);
         std::vector<Hit> hits(rays.size());
         std::vector<std::uint8_t> blocked(rays.size(), 7);
         backend->intersect(rays, hits);
         backend->occluded(rays, blocked);
         for (std::size_t i = 0; i < rays.size(); ++i) {
-            EXPECT_FALSE(hits[i].hit()) << info.key << " ray " << i;
-            EXPECT_EQ(blocked[i], 0) << info.key << " ray " << i;
+            EXPECT_FALSE(hits[i].hit()) << spec << " ray " << i;
+            EXPECT_EQ(blocked[i], 0) << spec << " ray " << i;
         }
         // The same backend still answers an ordinary ray afterwards.
         const Ray good{eye, ahead};
         Hit hit;
         backend->intersect(std::span(&good, 1), std::span(&hit, 1));
-        EXPECT_TRUE(hit.hit()) << info.key;
+        EXPECT_TRUE(hit.hit()) << spec;
     }
 }
 

@@ -14,7 +14,6 @@
 #include "backends/registry.h"
 #include "core/flake.h"
 #include "tests/cli_runner.h"
-#include "tests/flake_wide_specs.h"
 #include "tests/random_rays.h"
 #include "tests/test_support.h"
 
@@ -31,7 +30,7 @@ TEST(FlakeProcedural, EveryIsaAndWalkRendersSkipArraysPicture) {
     const Case cases[] = {{1, {64, 48, 4}}, {2, {80, 60, 16}},  {3, {128, 96, 1}},
                           {4, {96, 72, 4}}, {5, {160, 120, 4}}, {6, {200, 150, 1}},
                           {6, {72, 56, 16}}};
-    std::vector<std::string> specs = test::flake_procedural_specs();
+    std::vector<std::string> specs = test::variant_specs("flake-procedural");
     specs.push_back("flake-procedural");
     for (const Case& c : cases) {
         const Image want = test::render_with("skiparray", c.level, c.view);

@@ -6,18 +6,18 @@
 #include "backends/common/isa.h"
 #include "backends/registry.h"
 #include "core/flake.h"
-#include "tests/flake_wide_specs.h"
 #include "tests/test_support.h"
 
 namespace sphereflake {
 namespace {
 
 // Primary rays go to the packet walk under walk=auto, so both walks meet coherent rays here.
+// Levels 1-6 for every layout: layout_variants_test.cpp; here the deeper ones.
 TEST(FlakeWide, EveryIsaAndWalkRendersSkipArraysPicture) {
-    for (int level = 1; level <= 8; ++level) {
-        const View view{level <= 6 ? 160 : 96, level <= 6 ? 120 : 96, level == 8 ? 1 : 4};
+    for (int level = 7; level <= 8; ++level) {
+        const View view{96, 96, level == 8 ? 1 : 4};
         const Image want = test::render_with("skiparray", level, view);
-        std::vector<std::string> specs = test::flake_wide_specs();
+        std::vector<std::string> specs = test::variant_specs("flake-wide");
         specs.push_back("flake-wide");
         for (const std::string& spec : specs) {
             const Image got = test::render_with(spec, level, view);
@@ -28,24 +28,13 @@ TEST(FlakeWide, EveryIsaAndWalkRendersSkipArraysPicture) {
     }
 }
 
+// (Every layout's ISA choice and shared options: layout_variants_test.cpp.)
 TEST(FlakeWide, OptionsAreChecked) {
-    EXPECT_EQ(check_backend_spec("flake-wide:isa=sse2,walk=single"), "");
-    EXPECT_NE(check_backend_spec("flake-wide:isa=neon").find("allowed: sse2, avx2, avx512"),
-              std::string::npos);
+    EXPECT_EQ(check_backend_spec("flake-wide:isa=sse2,walk=single,flight=2"), "");
     EXPECT_NE(check_backend_spec("flake-wide:walk=zigzag").find("walk=auto|single|packet"),
               std::string::npos);
-    for (Isa isa : {Isa::kAvx2, Isa::kAvx512}) {
-        const std::string spec = "flake-wide:isa=" + std::string(isa_name(isa));
-        if (cpu_supports(isa))
-            EXPECT_EQ(check_backend_spec(spec), "");
-        else
-            EXPECT_NE(check_backend_spec(spec).find("this CPU lacks it"), std::string::npos);
-    }
-}
-
-TEST(FlakeWide, ReportsTheIsaItRuns) {
-    EXPECT_EQ(create_backend("flake-wide")->isa(), isa_name(best_isa()));
-    EXPECT_EQ(create_backend("flake-wide:isa=sse2")->isa(), "sse2");
+    EXPECT_NE(check_backend_spec("flake-wide:flight=3").find("flight=1|2|4|8"),
+              std::string::npos);
 }
 
 TEST(FlakeWide, TwelveBytesASphere) {
@@ -66,7 +55,7 @@ TEST(FlakeWide, TwelveBytesASphere) {
 // only the children their beam comes near.
 TEST(FlakeWide, CountsFamiliesAndTests) {
     std::vector<Ray> rays(64, Ray{glm::dvec3(0, 0, -4.5), glm::dvec3(0, 0, 1)});
-    for (const std::string& spec : test::flake_wide_specs()) {
+    for (const std::string& spec : test::variant_specs("flake-wide")) {
         const auto backend = test::build_backend(spec, 4);
         const auto counts = backend->count_traversal(rays, false);
         ASSERT_TRUE(counts) << spec;

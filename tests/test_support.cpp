@@ -23,6 +23,12 @@ std::unique_ptr<Backend> build_backend(const std::string& key, int level) {
     return backend;
 }
 
+std::vector<std::string> variant_specs(const std::string& key) {
+    const BackendInfo* info = find_backend(key);
+    if (!info) throw std::invalid_argument("no backend '" + key + "'");
+    return sphereflake::variant_specs(*info);
+}
+
 Image render_with(const std::string& key, int level, const View& view) {
     return render(*build_backend(key, level), view).image;
 }

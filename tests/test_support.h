@@ -17,6 +17,10 @@ std::string reference_dir();
 /// A backend from the registry, built at `level`.
 std::unique_ptr<Backend> build_backend(const std::string& key, int level);
 
+/// The specs forcing each compiled variant of the registry entry `key` (every ISA this CPU
+/// runs, each walk where the layout has walks: variant_specs() in backends/registry.h).
+std::vector<std::string> variant_specs(const std::string& key);
+
 /// The default view rendered by `key` at `level`.
 Image render_with(const std::string& key, int level, const View& view);
 

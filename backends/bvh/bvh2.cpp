@@ -59,7 +59,7 @@ BuildBox root_box(const BuildNode& root, const BuiltFlake& flake) {
 
 // A box step costed at four sphere tests: at levels 6 and 8 as fast as 1 or 2 and half
 // the memory (docs/layouts.md).
-BvhBuildSettings Bvh2::settings() {
+BvhBuildSettings Bvh2::default_settings() {
     return BvhBuildSettings{
         .branching = 2, .max_leaf_size = 4, .max_depth = kMaxBvhDepth, .traversal_cost = 4.0f};
 }
@@ -73,7 +73,7 @@ std::uint64_t Bvh2::estimate_bytes(int level) {
 }
 
 BuildStats Bvh2::build_structure(int level) {
-    BuiltFlake flake = build_flake_bvh(level, this->settings_);
+    BuiltFlake flake = build_flake_bvh(level, build_settings());
     const BuildNode& root = flake.tree->root();
     TreeShape shape;
     measure(root, 0, shape);
@@ -83,6 +83,7 @@ BuildStats Bvh2::build_structure(int level) {
     radius_ = flake.radius;
     Flattener flat{flake, pairs_, spheres_};
     flat.emit(root, root_box(root, flake), root_);
+    scene_ = Bvh2Tree{&root_, pairs_.data(), spheres_.data(), radius_.data()};
     const std::uint64_t bytes = pairs_.size() * sizeof(Bvh2Pair) + sphere_bytes();
     return {0, bytes, 1 + 2 * pairs_.size(), spheres_.size()};
 }

@@ -4,21 +4,20 @@
 // copy per ISA). The control of the layout study: it knows nothing of the flake.
 
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "backends/bvh/bvh_common.h"
 
 namespace sphereflake::bvh {
 
-class Bvh2 final : public BvhBackend<Bvh2, Bvh2Tree> {
+class Bvh2 final : public BvhBackend<Bvh2Tree> {
   public:
-    explicit Bvh2(const BvhOptions& options) : BvhBackend(options) {}
+    Bvh2(std::string_view key, std::string_view options)
+        : BvhBackend(key, options, default_settings()) {}
     /// Embree's builder settings for this layout, unless options say otherwise.
-    static BvhBuildSettings settings();
+    static BvhBuildSettings default_settings();
     static std::uint64_t estimate_bytes(int level);
-
-    /// What the walks read.
-    Bvh2Tree tree() const { return {&root_, pairs_.data(), spheres_.data(), radius_.data()}; }
 
   private:
     BuildStats build_structure(int level) override;

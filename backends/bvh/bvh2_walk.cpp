@@ -74,7 +74,7 @@ struct Bvh2Walk {
 }  // namespace SPHEREFLAKE_ISA_NS
 
 BvhKernels<Bvh2Tree> SPHEREFLAKE_BVH_ENTRY(bvh2)() {
-    return SPHEREFLAKE_ISA_NS::Entries<Bvh2Tree, SPHEREFLAKE_ISA_NS::Bvh2Walk>::kernels();
+    return SPHEREFLAKE_ISA_NS::tree_kernels<Bvh2Tree, SPHEREFLAKE_ISA_NS::Bvh2Walk>();
 }
 
 }  // namespace sphereflake::bvh

@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include <glm/common.hpp>
@@ -17,6 +18,7 @@
 #include "backends/bvh/bvh_kernels.h"
 #include "backends/bvh/bvh_nodes.h"
 #include "backends/bvh/bvh_options.h"
+#include "backends/common/layout_backend.h"
 #include "backends/embree/embree_bvh_builder.h"
 #include "core/backend.h"
 #include "core/flake.h"
@@ -58,38 +60,20 @@ inline BuildBox leaf_box(std::span<const std::uint32_t> ids, const BuiltFlake& f
     return box;
 }
 
-/// What every bvh layout's backend shares: the leaf spheres, the walks of the chosen ISA
-/// (bvh_kernels.h) and the entry points that hand them the layout's `tree()`.
-template <typename Layout, typename Tree>
-class BvhBackend : public Backend {
-  public:
-    static constexpr int kMaxLevel = kMaxBvhLevel;
-    explicit BvhBackend(const BvhOptions& options)
-        : settings_(options.build),
-          isa_(options.isa),
-          kernels_(bvh_kernels<Tree>(options.isa)) {}
-
-    void intersect(std::span<const Ray> rays, std::span<Hit> hits) const override {
-        kernels_.intersect(layout().tree(), rays, hits);
-    }
-    void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const override {
-        kernels_.occluded(layout().tree(), rays, blocked);
-    }
-    std::optional<TraversalCounts> count_traversal(std::span<const Ray> rays,
-                                                   bool any_hit) const override {
-        TraversalCounts counts;
-        kernels_.count(layout().tree(), rays, any_hit, counts);
-        return counts;
-    }
-    std::string isa() const override { return std::string(isa_name(isa_)); }
-
+/// What every bvh layout's backend shares: the walks of the chosen ISA over its `Tree`
+/// (LayoutBackend, with the builder's settings as its own options) and the leaf spheres. A
+/// layout's build_structure() fills the tree's arrays and points scene_ at them.
+template <typename Tree>
+class BvhBackend : public LayoutBackend<BvhKernels<Tree>, BvhBuildOptions> {
   protected:
-    const Layout& layout() const { return static_cast<const Layout&>(*this); }
+    /// `defaults`: the layout's builder settings unless options say otherwise.
+    BvhBackend(std::string_view key, std::string_view options, BvhBuildSettings defaults)
+        : LayoutBackend<BvhKernels<Tree>, BvhBuildOptions>(
+              key, options, BvhVariants<Tree>::kAll, BvhBuildOptions{defaults}) {}
+
+    const BvhBuildSettings& build_settings() const { return this->own_.build; }
     std::uint64_t sphere_bytes() const { return spheres_.size() * sizeof(LeafSphere); }
 
-    BvhBuildSettings settings_;
-    Isa isa_;
-    BvhKernels<Tree> kernels_;
     std::vector<LeafSphere> spheres_;  ///< in leaf order
     Radii radius_{};
 };

@@ -1,7 +1,7 @@
 #pragma once
 // What the bvh walks share, compiled with each of them once per ISA (include only from
 // bvh2_walk.cpp and bvh_wide_walk.cpp): the ray set-up for slab tests, the leaf test with the
-// lowest-id tie rule, and the batch entry points around a layout's one-ray walk.
+// lowest-id tie rule, and a layout's one-ray walk as the walk the batch queries take.
 
 #include <array>
 #include <bit>
@@ -12,6 +12,7 @@
 #include <glm/vec3.hpp>
 
 #include "backends/bvh/bvh_kernels.h"
+#include "backends/common/group_queries.h"
 #include "backends/common/simd_lanes.h"
 #include "core/flake_bounds.h"
 #include "core/float_ray.h"
@@ -84,69 +85,36 @@ inline bool test_leaf(const LeafSphere* spheres, std::uint32_t first, std::uint3
     return false;
 }
 
-/// Converts each ray, walks it with `walk(fray, closest)` and hands the answer to
-/// `result(k, fray, closest)`. Untraceable rays are misses.
-template <typename Walk, typename Result>
-void trace_each(std::span<const Ray> rays, Walk&& walk, Result&& result) {
-    for (std::size_t k = 0; k < rays.size(); ++k) {
-        const FloatRay fray = to_float_ray(rays[k], kFlakeSceneBall);
-        Closest c{fray.tfar};
-        if (fray.traceable) walk(fray, c);
-        result(k, fray, c);
-    }
-}
-
-/// The closest-hit, any-hit and counting batch entry points of a layout, given its
-/// `Walker::walk<AnyHit, Count>(tree, fray, closest, counts)`.
+/// A layout's one-ray walk, `Walker::walk<AnyHit, Count>(tree, fray, closest, counts)`, as
+/// the walk GroupQueries takes (group_queries.h): rays one at a time, each answer with the
+/// sphere it hit as stored. Untraceable rays are misses.
 template <typename Tree, typename Walker>
-struct Entries {
-    static void intersect(const Tree& tree, std::span<const Ray> rays, std::span<Hit> hits) {
-        trace_each(
-            rays,
-            [&](const FloatRay& r, Closest& c) {
-                Walker::template walk<false, false>(tree, r, c, nullptr);
-            },
-            [&](std::size_t k, const FloatRay& r, const Closest& c) {
-                if (c.sphere == kNoStoredSphere) {
-                    hits[k] = Hit{};
-                    return;
+struct RayByRay {
+    const Tree& tree;
+
+    template <bool AnyHit, bool Count, typename Result>
+    void groups(std::span<const Ray> rays, Result&& result, TraversalCounts* counts) const {
+        for (std::size_t k = 0; k < rays.size(); ++k) {
+            const FloatRay fray = to_float_ray(rays[k], kFlakeSceneBall);
+            Closest c{fray.tfar};
+            if (fray.traceable) Walker::template walk<AnyHit, Count>(tree, fray, c, counts);
+            RayFound found{.t = c.t, .id = c.sphere};
+            if constexpr (!AnyHit && !Count) {
+                if (c.sphere != kNoStoredSphere) {
+                    const LeafSphere& s = tree.spheres[c.slot];
+                    found.center = s.center;
+                    found.radius = tree.radius[s.depth()];
                 }
-                const LeafSphere& s = tree.spheres[c.slot];
-                hits[k] =
-                    to_double_hit(rays[k], r, c.t, s.center, tree.radius[s.depth()], c.sphere);
-            });
+            }
+            result(k, fray, found);
+        }
     }
-    static void occluded(const Tree& tree, std::span<const Ray> rays,
-                         std::span<std::uint8_t> blocked) {
-        trace_each(
-            rays,
-            [&](const FloatRay& r, Closest& c) {
-                Walker::template walk<true, false>(tree, r, c, nullptr);
-            },
-            [&](std::size_t k, const FloatRay&, const Closest& c) {
-                blocked[k] = c.sphere != kNoStoredSphere;
-            });
-    }
-    static void count(const Tree& tree, std::span<const Ray> rays, bool any_hit,
-                      TraversalCounts& counts) {
-        counts.rays += rays.size();
-        const auto ignore = [](std::size_t, const FloatRay&, const Closest&) {};
-        if (any_hit)
-            trace_each(
-                rays,
-                [&](const FloatRay& r, Closest& c) {
-                    Walker::template walk<true, true>(tree, r, c, &counts);
-                },
-                ignore);
-        else
-            trace_each(
-                rays,
-                [&](const FloatRay& r, Closest& c) {
-                    Walker::template walk<false, true>(tree, r, c, &counts);
-                },
-                ignore);
-    }
-    static BvhKernels<Tree> kernels() { return {&intersect, &occluded, &count}; }
 };
+
+/// The kernel table of a layout's one-ray walk.
+template <typename Tree, typename Walker>
+BvhKernels<Tree> tree_kernels() {
+    return GroupQueries<Tree, RayByRay<Tree, Walker>>::kernels();
+}
 
 }  // namespace sphereflake::bvh::SPHEREFLAKE_ISA_NS

@@ -65,7 +65,7 @@ struct Flattener {
 // A box step costed at four sphere tests: the fastest of 1, 2, 4 at levels 6 and 8, and a
 // third of the memory of 1 (docs/layouts.md).
 template <int N>
-BvhBuildSettings WideBvh<N>::settings() {
+BvhBuildSettings WideBvh<N>::default_settings() {
     return BvhBuildSettings{
         .branching = N, .max_leaf_size = 8, .max_depth = kMaxBvhDepth, .traversal_cost = 4.0f};
 }
@@ -80,7 +80,7 @@ std::uint64_t WideBvh<N>::estimate_bytes(int level) {
 
 template <int N>
 BuildStats WideBvh<N>::build_structure(int level) {
-    BuiltFlake flake = build_flake_bvh(level, this->settings_);
+    BuiltFlake flake = build_flake_bvh(level, this->build_settings());
     const BuildNode& root = flake.tree->root();
     TreeShape shape;
     measure(root, 0, shape);
@@ -97,6 +97,7 @@ BuildStats WideBvh<N>::build_structure(int level) {
     } else {
         flat.inner(root);
     }
+    this->scene_ = WideTree<N>{nodes_.data(), this->spheres_.data(), this->radius_.data()};
     const std::uint64_t bytes = nodes_.size() * sizeof(WideNode<N>) + this->sphere_bytes();
     return {0, bytes, nodes_.size(), this->spheres_.size()};
 }

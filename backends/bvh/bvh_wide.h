@@ -4,6 +4,7 @@
 // from a stack pruned by the closest hit (bvh_wide_walk.cpp, one copy per ISA).
 
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "backends/bvh/bvh_common.h"
@@ -11,18 +12,13 @@
 namespace sphereflake::bvh {
 
 template <int N>
-class WideBvh final : public BvhBackend<WideBvh<N>, WideTree<N>> {
+class WideBvh final : public BvhBackend<WideTree<N>> {
   public:
-    explicit WideBvh(const BvhOptions& options)
-        : BvhBackend<WideBvh<N>, WideTree<N>>(options) {}
+    WideBvh(std::string_view key, std::string_view options)
+        : BvhBackend<WideTree<N>>(key, options, default_settings()) {}
     /// Embree's builder settings for this layout, unless options say otherwise.
-    static BvhBuildSettings settings();
+    static BvhBuildSettings default_settings();
     static std::uint64_t estimate_bytes(int level);
-
-    /// What the walks read.
-    WideTree<N> tree() const {
-        return {nodes_.data(), this->spheres_.data(), this->radius_.data()};
-    }
 
   private:
     BuildStats build_structure(int level) override;

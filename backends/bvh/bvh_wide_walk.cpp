@@ -90,11 +90,11 @@ struct WideWalk {
 }  // namespace SPHEREFLAKE_ISA_NS
 
 BvhKernels<WideTree<4>> SPHEREFLAKE_BVH_ENTRY(bvh4)() {
-    return SPHEREFLAKE_ISA_NS::Entries<WideTree<4>, SPHEREFLAKE_ISA_NS::WideWalk<4>>::kernels();
+    return SPHEREFLAKE_ISA_NS::tree_kernels<WideTree<4>, SPHEREFLAKE_ISA_NS::WideWalk<4>>();
 }
 
 BvhKernels<WideTree<8>> SPHEREFLAKE_BVH_ENTRY(bvh8)() {
-    return SPHEREFLAKE_ISA_NS::Entries<WideTree<8>, SPHEREFLAKE_ISA_NS::WideWalk<8>>::kernels();
+    return SPHEREFLAKE_ISA_NS::tree_kernels<WideTree<8>, SPHEREFLAKE_ISA_NS::WideWalk<8>>();
 }
 
 }  // namespace sphereflake::bvh

@@ -27,3 +27,23 @@ function(sphereflake_isa_variants target prefix)
             "$<JOIN:$<TARGET_OBJECTS:${target}_${isa}>,|>|")
     endforeach()
 endfunction()
+
+# sphereflake_layout(NAME KERNELS prefix [SOURCES host...] ISA_SOURCES per-isa...
+#                    [LINK libraries...]): a SIMD layout in one call. Makes the static library
+# sphereflake_NAME from the host SOURCES (the backend glue and any host-side build) and the
+# ISA_SOURCES compiled once per ISA (the walk, a build that runs in lanes; KERNELS names their
+# entry points, see sphereflake_isa_variants), links what every layout needs (core, the
+# shared SIMD code) and LINK, and adds the library to sphereflake_backends, so the registry
+# links it with no further edit.
+function(sphereflake_layout name)
+    cmake_parse_arguments(PARSE_ARGV 1 arg "" "KERNELS" "SOURCES;ISA_SOURCES;LINK")
+    if(NOT arg_KERNELS OR NOT arg_ISA_SOURCES OR arg_UNPARSED_ARGUMENTS)
+        message(FATAL_ERROR "sphereflake_layout(${name}): needs KERNELS and ISA_SOURCES; "
+            "unexpected: ${arg_UNPARSED_ARGUMENTS}")
+    endif()
+    set(target sphereflake_${name})
+    add_library(${target} STATIC ${arg_SOURCES})
+    sphereflake_isa_variants(${target} ${arg_KERNELS} ${arg_ISA_SOURCES})
+    target_link_libraries(${target} PUBLIC sphereflake::core sphereflake_simd_common ${arg_LINK})
+    target_link_libraries(sphereflake_backends PUBLIC ${target})
+endfunction()

@@ -5,23 +5,6 @@
 #include "core/flake_bounds.h"
 
 namespace sphereflake {
-namespace {
-
-procedural::ProceduralKernels kernels_for(Isa isa) {
-    return pick_variant(isa, &procedural::procedural_kernels_sse2,
-                        &procedural::procedural_kernels_avx2,
-                        &procedural::procedural_kernels_avx512);
-}
-
-}  // namespace
-
-FlakeProcedural::FlakeProcedural(const std::string& options) {
-    const WalkOptions parsed = parse_walk_options("flake-procedural", options);
-    isa_ = parsed.isa;
-    scene_.rule = parsed.rule;
-    scene_.in_flight = parsed.in_flight;
-    kernels_ = kernels_for(isa_);
-}
 
 std::uint64_t FlakeProcedural::estimate_bytes(int /*level*/) {
     return sizeof(procedural::ProceduralScene);
@@ -52,22 +35,6 @@ BuildStats FlakeProcedural::build_structure(int level) {
                                         .reach = depth.height > 1 ? bound : radius};
     }
     return {0, sizeof(scene_), 0, layout.sphere_count()};  // no array: the tables are all
-}
-
-void FlakeProcedural::intersect(std::span<const Ray> rays, std::span<Hit> hits) const {
-    kernels_.intersect(scene_, rays, hits);
-}
-
-void FlakeProcedural::occluded(std::span<const Ray> rays,
-                               std::span<std::uint8_t> blocked) const {
-    kernels_.occluded(scene_, rays, blocked);
-}
-
-std::optional<TraversalCounts> FlakeProcedural::count_traversal(std::span<const Ray> rays,
-                                                                bool any_hit) const {
-    TraversalCounts counts;
-    kernels_.count(scene_, rays, any_hit, counts);
-    return counts;
 }
 
 }  // namespace sphereflake

@@ -9,34 +9,24 @@
 // SSE2, AVX2 and AVX-512 are all built in; the widest the CPU runs is used unless "isa="
 // forces one.
 
-#include <string>
+#include <string_view>
 
-#include "backends/common/isa.h"
+#include "backends/common/layout_backend.h"
 #include "backends/flake-procedural/procedural_scene.h"
-#include "core/backend.h"
 
 namespace sphereflake {
 
-class FlakeProcedural final : public Backend {
+class FlakeProcedural final : public LayoutBackend<procedural::ProceduralKernels> {
   public:
     /// `options`: "isa=sse2|avx2|avx512", "walk=auto|single|packet" and "flight=1|2|4|8",
     /// comma separated.
-    explicit FlakeProcedural(const std::string& options = "");
+    FlakeProcedural(std::string_view key, std::string_view options)
+        : LayoutBackend(key, options, procedural::procedural_kernels) {}
     /// The scene's tables: the same few hundred bytes at every level.
     static std::uint64_t estimate_bytes(int level);
 
-    void intersect(std::span<const Ray> rays, std::span<Hit> hits) const override;
-    void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const override;
-    std::optional<TraversalCounts> count_traversal(std::span<const Ray> rays,
-                                                   bool any_hit) const override;
-    std::string isa() const override { return std::string(isa_name(isa_)); }
-
   private:
     BuildStats build_structure(int level) override;
-
-    Isa isa_;
-    procedural::ProceduralKernels kernels_;
-    procedural::ProceduralScene scene_;
 };
 
 }  // namespace sphereflake

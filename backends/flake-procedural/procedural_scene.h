@@ -10,6 +10,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "backends/common/layout_kernels.h"
 #include "backends/common/walk_options.h"
 
 #include "core/backend.h"
@@ -36,18 +37,11 @@ struct ProceduralScene {
     std::array<ProceduralDepth, kMaxProceduralLevel> depths{};
     detail::RingTables ring;  ///< the generator's ring tables, aligned for the lane loads
     WalkRule rule = WalkRule::kAuto;
-    int in_flight = 4;  ///< single rays stepped in turn: 1, 2, 4 or 8 (WalkOptions)
+    int in_flight = 4;  ///< single rays stepped in turn: 1, 2, 4 or 8 (LayoutOptions)
 };
 
-/// The walks of one ISA variant.
-struct ProceduralKernels {
-    void (*intersect)(const ProceduralScene&, std::span<const Ray>, std::span<Hit>);
-    void (*occluded)(const ProceduralScene&, std::span<const Ray>, std::span<std::uint8_t>);
-    void (*count)(const ProceduralScene&, std::span<const Ray>, bool any_hit, TraversalCounts&);
-};
-
-ProceduralKernels procedural_kernels_sse2();
-ProceduralKernels procedural_kernels_avx2();
-ProceduralKernels procedural_kernels_avx512();
+/// The walks of one ISA variant (no build: the tables are filled on the host side).
+using ProceduralKernels = LayoutKernels<ProceduralScene>;
+SPHEREFLAKE_LAYOUT_VARIANTS(ProceduralKernels, procedural_kernels);
 
 }  // namespace sphereflake::procedural

@@ -66,14 +66,13 @@ struct Walk {
     }
 };
 
-using Queries = GroupQueries<W, SphereId, ProceduralScene, Walk>;
+using Queries = GroupQueries<ProceduralScene, Walk>;
 
 }  // namespace
 }  // namespace SPHEREFLAKE_ISA_NS
 
 ProceduralKernels SPHEREFLAKE_KERNELS() {
-    return {&SPHEREFLAKE_ISA_NS::Queries::intersect, &SPHEREFLAKE_ISA_NS::Queries::occluded,
-            &SPHEREFLAKE_ISA_NS::Queries::count};
+    return SPHEREFLAKE_ISA_NS::Queries::kernels();
 }
 
 }  // namespace sphereflake::procedural

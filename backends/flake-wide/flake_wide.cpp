@@ -9,20 +9,7 @@ std::uint64_t family_count(int level) {
     return level > 1 ? flake_sphere_count(level - 1) : 0;  // one per inner node
 }
 
-wide::WideKernels kernels_for(Isa isa) {
-    return pick_variant(isa, &wide::wide_kernels_sse2, &wide::wide_kernels_avx2,
-                        &wide::wide_kernels_avx512);
-}
-
 }  // namespace
-
-FlakeWide::FlakeWide(const std::string& options) {
-    const WalkOptions parsed = parse_walk_options("flake-wide", options);
-    isa_ = parsed.isa;
-    scene_.rule = parsed.rule;
-    scene_.in_flight = parsed.in_flight;
-    kernels_ = kernels_for(isa_);
-}
 
 std::uint64_t FlakeWide::estimate_bytes(int level) {
     return family_count(level) * sizeof(wide::Family);
@@ -52,21 +39,6 @@ BuildStats FlakeWide::build_structure(int level) {
     kernels_.build(layout, families);
     s.families = families;
     return {0, families_.bytes(), s.family_count, layout.sphere_count()};
-}
-
-void FlakeWide::intersect(std::span<const Ray> rays, std::span<Hit> hits) const {
-    kernels_.intersect(scene_, rays, hits);
-}
-
-void FlakeWide::occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const {
-    kernels_.occluded(scene_, rays, blocked);
-}
-
-std::optional<TraversalCounts> FlakeWide::count_traversal(std::span<const Ray> rays,
-                                                          bool any_hit) const {
-    TraversalCounts counts;
-    kernels_.count(scene_, rays, any_hit, counts);
-    return counts;
 }
 
 }  // namespace sphereflake

@@ -5,34 +5,26 @@
 // visiting hit children nearest first. Walks for SSE2, AVX2 and AVX-512 are all built in; the
 // widest the CPU runs is used unless "isa=" forces one.
 
-#include <string>
+#include <string_view>
 
-#include "backends/common/isa.h"
+#include "backends/common/layout_backend.h"
 #include "backends/flake-wide/wide_scene.h"
-#include "core/backend.h"
 #include "core/large_array.h"
 
 namespace sphereflake {
 
-class FlakeWide final : public Backend {
+class FlakeWide final : public LayoutBackend<wide::WideKernels> {
   public:
-    /// `options`: "isa=sse2|avx2|avx512" and "walk=auto|single|packet", comma separated.
-    explicit FlakeWide(const std::string& options = "");
+    /// `options`: "isa=sse2|avx2|avx512", "walk=auto|single|packet" and "flight=1|2|4|8",
+    /// comma separated.
+    FlakeWide(std::string_view key, std::string_view options)
+        : LayoutBackend(key, options, wide::wide_kernels) {}
     static std::uint64_t estimate_bytes(int level);
-
-    void intersect(std::span<const Ray> rays, std::span<Hit> hits) const override;
-    void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const override;
-    std::optional<TraversalCounts> count_traversal(std::span<const Ray> rays,
-                                                   bool any_hit) const override;
-    std::string isa() const override { return std::string(isa_name(isa_)); }
 
   private:
     BuildStats build_structure(int level) override;
 
-    Isa isa_;
-    wide::WideKernels kernels_;
     LargeArray<wide::Family> families_;
-    wide::WideScene scene_;
 };
 
 }  // namespace sphereflake

@@ -8,6 +8,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "backends/common/layout_kernels.h"
 #include "backends/common/walk_options.h"
 
 #include "core/backend.h"
@@ -43,20 +44,12 @@ struct WideScene {
     glm::vec3 root_center{0.0f};
     std::array<WideDepth, kMaxFlakeLevel> depths{};
     WalkRule rule = WalkRule::kAuto;
-    int in_flight = 4;  ///< single rays stepped in turn: 1, 2, 4 or 8 (WalkOptions)
+    int in_flight = 4;  ///< single rays stepped in turn: 1, 2, 4 or 8 (LayoutOptions)
 };
 
-/// The walks of one ISA variant.
-struct WideKernels {
-    void (*intersect)(const WideScene&, std::span<const Ray>, std::span<Hit>);
-    void (*occluded)(const WideScene&, std::span<const Ray>, std::span<std::uint8_t>);
-    void (*count)(const WideScene&, std::span<const Ray>, bool any_hit, TraversalCounts&);
-    /// Writes every family of the flake (family_count(level) of them).
-    void (*build)(const FlakeLayout&, Family* families);
-};
-
-WideKernels wide_kernels_sse2();
-WideKernels wide_kernels_avx2();
-WideKernels wide_kernels_avx512();
+/// The walks of one ISA variant; `build` writes every family of the flake
+/// (family_count(level) of them).
+using WideKernels = LayoutKernels<WideScene, Family>;
+SPHEREFLAKE_LAYOUT_VARIANTS(WideKernels, wide_kernels);
 
 }  // namespace sphereflake::wide

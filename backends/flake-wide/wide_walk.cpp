@@ -69,7 +69,7 @@ struct Walk {
     }
 };
 
-using Queries = GroupQueries<W, StoredSphereId, WideScene, Walk>;
+using Queries = GroupQueries<WideScene, Walk>;
 
 }  // namespace
 
@@ -77,8 +77,7 @@ void build_families(const FlakeLayout& layout, Family* families);  // wide_build
 }  // namespace SPHEREFLAKE_ISA_NS
 
 WideKernels SPHEREFLAKE_KERNELS() {
-    return {&SPHEREFLAKE_ISA_NS::Queries::intersect, &SPHEREFLAKE_ISA_NS::Queries::occluded,
-            &SPHEREFLAKE_ISA_NS::Queries::count, &SPHEREFLAKE_ISA_NS::build_families};
+    return SPHEREFLAKE_ISA_NS::Queries::kernels(&SPHEREFLAKE_ISA_NS::build_families);
 }
 
 }  // namespace sphereflake::wide

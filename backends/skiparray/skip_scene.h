@@ -8,6 +8,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "backends/common/layout_kernels.h"
 #include "core/backend.h"
 #include "core/flake.h"
 
@@ -37,18 +38,10 @@ struct SkipScene {
     std::array<SkipDepth, kMaxFlakeLevel> depths{};
 };
 
-/// The walks of one ISA variant.
-struct SkipKernels {
-    void (*intersect)(const SkipScene&, std::span<const Ray>, std::span<Hit>);
-    void (*occluded)(const SkipScene&, std::span<const Ray>, std::span<std::uint8_t>);
-    void (*count)(const SkipScene&, std::span<const Ray>, bool any_hit, TraversalCounts&);
-    /// Writes every node of the flake (flake_sphere_count(level) of them).
-    void (*build)(const FlakeLayout&, SkipNode* nodes);
-};
-
-SkipKernels skip_kernels_sse2();
-SkipKernels skip_kernels_avx2();
-SkipKernels skip_kernels_avx512();
+/// The walks of one ISA variant; `build` writes every node of the flake
+/// (flake_sphere_count(level) of them).
+using SkipKernels = LayoutKernels<SkipScene, SkipNode>;
+SPHEREFLAKE_LAYOUT_VARIANTS(SkipKernels, skip_kernels);
 
 }  // namespace skip
 }  // namespace sphereflake

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "backends/common/group_queries.h"
 #include "backends/common/simd_lanes.h"
 #include "backends/skiparray/skip_scene.h"
 #include "core/flake_bounds.h"
@@ -92,61 +93,44 @@ void walk_packet(const SkipScene& s, const FloatRay* rays, int n, float* closest
     }
 }
 
-/// Converts `rays` packet by packet, walks them, and calls result(k, float ray, t, id).
-template <bool AnyHit, bool Count, typename Result>
-void trace_packets(const SkipScene& s, std::span<const Ray> rays, Result&& result,
-                   TraversalCounts* counts) {
-    for (std::size_t k0 = 0; k0 < rays.size(); k0 += W) {
-        const int n = static_cast<int>(std::min<std::size_t>(W, rays.size() - k0));
-        FloatRay frays[W];
-        float closest[W];
-        std::uint32_t found[W];
-        for (int l = 0; l < n; ++l) frays[l] = to_float_ray(rays[k0 + l], kFlakeSceneBall);
-        walk_packet<AnyHit, Count>(s, frays, n, closest, found, counts);
-        for (int l = 0; l < n; ++l) result(k0 + l, frays[l], closest[l], found[l]);
-    }
-}
+/// The walk GroupQueries takes (group_queries.h): `rays` converted packet by packet and
+/// walked, each ray's answer handed to result(k, float ray, RayFound).
+struct Walk {
+    const SkipScene& s;
 
-void intersect(const SkipScene& s, std::span<const Ray> rays, std::span<Hit> hits) {
-    trace_packets<false, false>(
-        s, rays,
-        [&](std::size_t k, const FloatRay& fray, float t, std::uint32_t id) {
-            if (id == kNoStoredSphere) {
-                hits[k] = Hit{};
-                return;
+    template <bool AnyHit, bool Count, typename Result>
+    void groups(std::span<const Ray> rays, Result&& result, TraversalCounts* counts) const {
+        for (std::size_t k0 = 0; k0 < rays.size(); k0 += W) {
+            const int n = static_cast<int>(std::min<std::size_t>(W, rays.size() - k0));
+            FloatRay frays[W];
+            float closest[W];
+            std::uint32_t found[W];
+            for (int l = 0; l < n; ++l) frays[l] = to_float_ray(rays[k0 + l], kFlakeSceneBall);
+            walk_packet<AnyHit, Count>(s, frays, n, closest, found, counts);
+            for (int l = 0; l < n; ++l) {
+                RayFound f{.id = found[l]};
+                if (f.id != kNoStoredSphere) {  // closest[l] is written only for a hit
+                    f.t = closest[l];
+                    if constexpr (!AnyHit && !Count) {
+                        const SkipNode& node = s.nodes[f.id];
+                        f.center = node.center;
+                        f.radius = s.depths[node.depth].radius;
+                    }
+                }
+                result(k0 + l, frays[l], f);
             }
-            const SkipNode& node = s.nodes[id];
-            hits[k] =
-                to_double_hit(rays[k], fray, t, node.center, s.depths[node.depth].radius, id);
-        },
-        nullptr);
-}
+        }
+    }
+};
 
-void occluded(const SkipScene& s, std::span<const Ray> rays, std::span<std::uint8_t> blocked) {
-    trace_packets<true, false>(
-        s, rays,
-        [&](std::size_t k, const FloatRay&, float, std::uint32_t id) {
-            blocked[k] = id != kNoStoredSphere;
-        },
-        nullptr);
-}
-
-void count(const SkipScene& s, std::span<const Ray> rays, bool any_hit, TraversalCounts& c) {
-    c.rays += rays.size();
-    const auto ignore = [](std::size_t, const FloatRay&, float, std::uint32_t) {};
-    if (any_hit)
-        trace_packets<true, true>(s, rays, ignore, &c);
-    else
-        trace_packets<false, true>(s, rays, ignore, &c);
-}
+using Queries = GroupQueries<SkipScene, Walk>;
 
 }  // namespace
 void build_nodes(const FlakeLayout& layout, SkipNode* nodes);  // skip_build.cpp
 }  // namespace SPHEREFLAKE_ISA_NS
 
 SkipKernels SPHEREFLAKE_KERNELS() {
-    return {&SPHEREFLAKE_ISA_NS::intersect, &SPHEREFLAKE_ISA_NS::occluded,
-            &SPHEREFLAKE_ISA_NS::count, &SPHEREFLAKE_ISA_NS::build_nodes};
+    return SPHEREFLAKE_ISA_NS::Queries::kernels(&SPHEREFLAKE_ISA_NS::build_nodes);
 }
 
 }  // namespace sphereflake::skip

@@ -4,34 +4,25 @@
 // SSE2, 8 with AVX2 and AVX-512). Walks for every ISA are built in (skip_walk.cpp); the
 // widest the CPU runs is used unless "isa=" forces one.
 
-#include <string>
+#include <string_view>
 
-#include "backends/common/isa.h"
+#include "backends/common/layout_backend.h"
 #include "backends/skiparray/skip_scene.h"
-#include "core/backend.h"
 #include "core/large_array.h"
 
 namespace sphereflake {
 
-class SkipArray final : public Backend {
+class SkipArray final : public LayoutBackend<skip::SkipKernels> {
   public:
     /// `options`: "isa=sse2|avx2|avx512" or nothing.
-    explicit SkipArray(const std::string& options = "");
+    SkipArray(std::string_view key, std::string_view options)
+        : LayoutBackend(key, options, skip::skip_kernels) {}
     static std::uint64_t estimate_bytes(int level);
-
-    void intersect(std::span<const Ray> rays, std::span<Hit> hits) const override;
-    void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const override;
-    std::optional<TraversalCounts> count_traversal(std::span<const Ray> rays,
-                                                   bool any_hit) const override;
-    std::string isa() const override { return std::string(isa_name(isa_)); }
 
   private:
     BuildStats build_structure(int level) override;
 
-    Isa isa_;
-    skip::SkipKernels kernels_;
     LargeArray<SkipNode> nodes_;
-    skip::SkipScene scene_;
 };
 
 }  // namespace sphereflake
