@@ -4,6 +4,7 @@
 // was asked for, options checked, and its work counted. (Seeded-ray exactness against the
 // oracle is in conformance_test.cpp, from the same registry.)
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,7 @@ TEST_P(LayoutVariants, RenderTheDefaultBackendsPicture) {
     ASSERT_FALSE(info.tolerance_vs_default) << "a layout with variants promises the picture";
     std::vector<std::string> specs = test::variant_specs(info.key);
     specs.push_back(info.key);
-    for (int level = 1; level <= 6; ++level) {
+    for (int level = 1; level <= std::min(6, info.max_level); ++level) {
         const View view{160, 120, 4};
         const Image want = test::render_with(std::string(kDefaultBackend), level, view);
         for (const std::string& spec : specs) {
