@@ -12,14 +12,13 @@ namespace {
 constexpr int W = kWidth;
 
 using Walk = NineWalk<ProceduralScene, PlacedFamilies, ScalarHits<W, SphereId>>;
-using Queries = GroupQueries<W, SphereId, ProceduralScene, Walk>;
+using Queries = GroupQueries<ProceduralScene, Walk>;
 
 }  // namespace
 }  // namespace SPHEREFLAKE_ISA_NS
 
 ProceduralKernels SPHEREFLAKE_KERNELS() {
-    return {&SPHEREFLAKE_ISA_NS::Queries::intersect, &SPHEREFLAKE_ISA_NS::Queries::occluded,
-            &SPHEREFLAKE_ISA_NS::Queries::count};
+    return SPHEREFLAKE_ISA_NS::Queries::kernels();
 }
 
 }  // namespace sphereflake::procedural
