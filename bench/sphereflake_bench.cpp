@@ -190,8 +190,8 @@ benchmark::internal::Benchmark* with_spread(benchmark::internal::Benchmark* b) {
 }
 
 /// --variants: also every layout's variants the registry lists (BackendInfo::variant_options:
-/// each narrower ISA this CPU runs, each walk forced), one option at a time, and flake-wide's
-/// flight= counts (the rows docs/layouts.md compares walks and ISAs with). Off by default:
+/// each narrower ISA this CPU runs, each walk forced), one option at a time (the rows
+/// docs/performance.md compares walks and ISAs with). Off by default:
 /// they more than double the suite's time.
 bool g_variants = false;
 
@@ -205,8 +205,6 @@ std::vector<std::string> bench_specs() {
         for (const std::vector<std::string>& axis : info.variant_options)
             for (const std::string& option : axis)
                 if (option != widest) specs.push_back(info.key + ":" + option);
-    for (const char* f : {"1", "2", "8"})
-        specs.push_back(std::string("flake-wide:flight=") + f);
     return specs;
 }
 
@@ -280,7 +278,7 @@ int main(int argc, char** argv) {
                 "  --image=N   side of the primary view, %d to %d (default 1024, 4 spp);\n"
                 "              random rays are N^2. Recorded in the JSON context.\n"
                 "  --variants  also every layout at each narrower ISA this CPU runs and with\n"
-                "              each walk forced, and flake-wide's flight= counts.\n\n",
+                "              each walk forced.\n\n",
                 sb::kMinImage, sb::kMaxImage);
         listing |= arg.rfind("--benchmark_list_tests", 0) == 0 &&
                    arg != "--benchmark_list_tests=false";

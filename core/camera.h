@@ -38,7 +38,7 @@ class Camera {
 
     const glm::dvec3& eye() const { return eye_; }
     /// Inline: the renderer asks for one per sample, and the call measured more than the
-    /// arithmetic (docs/layouts.md).
+    /// arithmetic (docs/experiments.md).
     Ray primary_ray(int row, int column, int sample) const {
         const glm::dvec3 base(column, (view_.height - 1) - row,
                               std::max(view_.width, view_.height));

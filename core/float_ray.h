@@ -38,8 +38,9 @@ struct SceneBall {
 
 // Both conversions are inline, and always inlined: they run once per ray next to walks of a
 // few dozen nanoseconds, where a call and the spilled arguments measured several percent of a
-// level-6 render (docs/layouts.md). Always inlined also means no out-of-line copy is emitted,
-// so the per-ISA walks that include this header cannot share one compiled for another ISA.
+// level-6 render (docs/experiments.md). Always inlined also means no out-of-line copy is
+// emitted, so the per-ISA walks that include this header cannot share one compiled for another
+// ISA.
 
 /// How far outside the scene ball a rebased origin stays: enough that nothing lies between
 /// the old and the new origin, small enough that coordinates stay of the flake's size.

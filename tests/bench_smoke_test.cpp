@@ -91,7 +91,6 @@ TEST(BenchSmoke, VariantsCoverEveryLayoutsIsaAndWalk) {
             }
     }
     EXPECT_GE(layouts, 6);  // flake-wide, flake-procedural, skiparray, bvh2, bvh4, bvh8, ...
-    EXPECT_NE(list.find("BM_Trace/flake-wide:flight=1/level:3/"), std::string::npos);
     std::filesystem::remove_all(dir);
 }
 

@@ -72,7 +72,8 @@ TEST(FlakeProcedural, DoesFlakeWidesWorkFamilyForFamily) {
 }
 
 TEST(FlakeProcedural, OptionsAreChecked) {
-    EXPECT_EQ(check_backend_spec("flake-procedural:isa=sse2,walk=packet,flight=2"), "");
+    EXPECT_EQ(check_backend_spec("flake-procedural:isa=sse2,walk=packet"), "");
+    EXPECT_NE(check_backend_spec("flake-procedural:flight=2"), "");
     EXPECT_NE(
         check_backend_spec("flake-procedural:isa=neon").find("allowed: sse2, avx2, avx512"),
         std::string::npos);

@@ -30,11 +30,11 @@ TEST(FlakeWide, EveryIsaAndWalkRendersSkipArraysPicture) {
 
 // (Every layout's ISA choice and shared options: layout_variants_test.cpp.)
 TEST(FlakeWide, OptionsAreChecked) {
-    EXPECT_EQ(check_backend_spec("flake-wide:isa=sse2,walk=single,flight=2"), "");
+    EXPECT_EQ(check_backend_spec("flake-wide:isa=sse2,walk=single"), "");
     EXPECT_NE(check_backend_spec("flake-wide:walk=zigzag").find("walk=auto|single|packet"),
               std::string::npos);
-    EXPECT_NE(check_backend_spec("flake-wide:flight=3").find("flight=1|2|4|8"),
-              std::string::npos);
+    // Four rays in flight is the walk's, not an option (measured: other counts gain nothing).
+    EXPECT_NE(check_backend_spec("flake-wide:flight=2"), "");
 }
 
 TEST(FlakeWide, TwelveBytesASphere) {

@@ -58,7 +58,7 @@ BuildBox root_box(const BuildNode& root, const BuiltFlake& flake) {
 }  // namespace
 
 // A box step costed at four sphere tests: at levels 6 and 8 as fast as 1 or 2 and half
-// the memory (docs/layouts.md).
+// the memory (docs/experiments.md).
 BvhBuildSettings Bvh2::default_settings() {
     return BvhBuildSettings{
         .branching = 2, .max_leaf_size = 4, .max_depth = kMaxBvhDepth, .traversal_cost = 4.0f};

@@ -63,7 +63,7 @@ struct Flattener {
 }  // namespace
 
 // A box step costed at four sphere tests: the fastest of 1, 2, 4 at levels 6 and 8, and a
-// third of the memory of 1 (docs/layouts.md).
+// third of the memory of 1 (docs/experiments.md).
 template <int N>
 BvhBuildSettings WideBvh<N>::default_settings() {
     return BvhBuildSettings{

@@ -55,7 +55,7 @@ struct WideWalk {
                     // Push the hit children, keeping the pushed run sorted far to near so
                     // that the nearest ends on top; then take it. Any hit takes them in lane
                     // order: any sphere ends the walk, and skipping the sort measured 10-20%
-                    // faster on shadow rays (docs/layouts.md).
+                    // faster on shadow rays (docs/experiments.md).
                     const int base = top;
                     while (hits) {
                         const int l = __builtin_ctz(hits);

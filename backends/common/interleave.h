@@ -1,8 +1,8 @@
 #pragma once
 // Several single-ray walks kept in flight and stepped in turn, a family each: one ray's walk
 // is a single chain of dependent loads and tests, and the core overlaps several such chains
-// (measured in docs/layouts.md: four in flight against one, random rays 1.3-1.6x). Shared by
-// flake-wide's and flake-procedural's single-ray walks. Per-ISA code.
+// (measured in docs/experiments.md: four in flight against one, random rays 1.3-1.6x). Shared
+// by flake-wide's and flake-procedural's single-ray walks. Per-ISA code.
 
 namespace sphereflake::SPHEREFLAKE_ISA_NS {
 

@@ -32,11 +32,8 @@ template <typename Kernels, typename Own = NoOwnOptions>
 class LayoutBackend : public Backend {
   public:
     using Scene = typename Kernels::Scene;
-    /// A layout takes walk= and flight= when its scene has the fields its walk reads of them.
-    static constexpr bool kWalks = requires(Scene s) {
-        s.rule = WalkRule::kAuto;
-        s.in_flight = 4;
-    };
+    /// A layout takes walk= when its scene has the field its walk reads of it.
+    static constexpr bool kWalks = requires(Scene s) { s.rule = WalkRule::kAuto; };
 
     void intersect(std::span<const Ray> rays, std::span<Hit> hits) const final {
         kernels_.intersect(scene_, rays, hits);
@@ -70,10 +67,7 @@ class LayoutBackend : public Backend {
             set.take_own = [this](const BackendOption& option) { return own_.take(option); };
         const LayoutOptions parsed = parse_layout_options(key, options, set);
         isa_ = parsed.isa;
-        if constexpr (kWalks) {
-            scene_.rule = parsed.rule;
-            scene_.in_flight = parsed.in_flight;
-        }
+        if constexpr (kWalks) scene_.rule = parsed.rule;
         kernels_ = pick_variant(isa_, variants.sse2, variants.avx2, variants.avx512);
     }
 

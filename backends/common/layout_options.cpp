@@ -6,7 +6,7 @@ namespace sphereflake {
 
 std::string allowed_layout_options(const LayoutOptionSet& set) {
     std::string allowed = "allowed: isa=sse2|avx2|avx512";
-    if (set.walks) allowed += ", walk=auto|single|packet, flight=1|2|4|8";
+    if (set.walks) allowed += ", walk=auto|single|packet";
     if (!set.own.empty()) allowed += ", " + std::string(set.own);
     return allowed;
 }
@@ -25,9 +25,6 @@ LayoutOptions parse_layout_options(std::string_view key, std::string_view option
             parsed.rule = WalkRule::kSingle;
         } else if (set.walks && word == "walk=packet") {
             parsed.rule = WalkRule::kPacket;
-        } else if (set.walks && (word == "flight=1" || word == "flight=2" ||
-                                 word == "flight=4" || word == "flight=8")) {
-            parsed.in_flight = word.back() - '0';
         } else if (!set.take_own || !set.take_own(option)) {
             throw std::invalid_argument(std::string(key) + ": unknown option or value '" +
                                         word + "'; " + allowed);

@@ -1,7 +1,7 @@
 #pragma once
 // The options of the SIMD layouts ("flake-wide:isa=avx2,walk=packet",
-// "bvh8:leaf=4,cost=2,isa=sse2"), parsed in one place: isa= for every layout, walk= and
-// flight= for the layouts whose walks take them, and a layout's own options (the bvh
+// "bvh8:leaf=4,cost=2,isa=sse2"), parsed in one place: isa= for every layout, walk= for
+// the layouts whose walks take it, and a layout's own options (the bvh
 // builder's leaf= and cost=) handed to it. Words are split by core/backend_options.h, so
 // empty words and repeated names are refused the same way everywhere.
 
@@ -20,19 +20,18 @@ namespace sphereflake {
 struct LayoutOptions {
     Isa isa = best_isa();
     WalkRule rule = WalkRule::kAuto;
-    int in_flight = 4;  ///< single rays stepped in turn: 1, 2, 4 or 8
 };
 
 /// Which options a layout takes besides isa=.
 struct LayoutOptionSet {
-    bool walks = false;    ///< walk=auto|single|packet and flight=1|2|4|8
+    bool walks = false;    ///< walk=auto|single|packet
     std::string_view own;  ///< the layout's own options for messages ("leaf=1..16, ...")
     /// Takes one of the layout's own options and returns true, or false for a name or value
     /// it does not take; empty where the layout has none.
     std::function<bool(const BackendOption&)> take_own;
 };
 
-/// "allowed: isa=sse2|avx2|avx512[, walk=..., flight=...][, own]": what `set` takes.
+/// "allowed: isa=sse2|avx2|avx512[, walk=...][, own]": what `set` takes.
 std::string allowed_layout_options(const LayoutOptionSet& set);
 
 /// Parses `options` of the layout `key`; throws std::invalid_argument naming the key, the

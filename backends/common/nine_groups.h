@@ -21,6 +21,10 @@ namespace sphereflake::SPHEREFLAKE_ISA_NS {
 
 /// The walk of one scene for GroupQueries. `Source` is made from the scene (Source{&s} or
 /// Source(s)); `PacketHits` is LaneHits<W> or ScalarHits<W, Id>.
+/// Single rays stepped in turn (interleave.h). Measured (docs/experiments.md): one in flight
+/// is 1.2-1.6x slower on random rays, two and eight are within the noise of four.
+inline constexpr int kRaysInFlight = 4;
+
 template <typename Scene, typename Source, typename PacketHits>
 struct NineWalk {
     static constexpr int W = kWidth;
@@ -58,10 +62,8 @@ struct NineWalk {
                     if constexpr (!AnyHit && !Count)
                         if (f.id != f.kNone) found.set_sphere(l, f.centre, depth_of(f.depth));
                 };
-                with_in_flight(s.in_flight, [&](auto flight) {
-                    walk_interleaved<AnyHit, Count, decltype(flight)::value, Source>(
-                        single, ignore, n, start, counts, done);
-                });
+                walk_interleaved<AnyHit, Count, kRaysInFlight, Source>(single, ignore, n, start,
+                                                                       counts, done);
             }
             result(k0, lanes, frays, found);
         }

@@ -72,7 +72,7 @@ struct SingleWalker {
     [[gnu::always_inline]] inline void step(TraversalCounts* counts) {
         // Entered beyond the closest hit: b - sqrt(disc) > closest. As near as the hit is
         // kept: a lower id may still tie. Dropped entries are skipped here, not one per
-        // turn of the walkers (docs/layouts.md: after a hit most pending entries drop).
+        // turn of the walkers (docs/experiments.md: after a hit most pending entries drop).
         Entry e;
         for (;;) {
             e = stack[--top];

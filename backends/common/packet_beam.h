@@ -2,7 +2,7 @@
 // A packet's rays taken together as a beam, to skip for the whole packet the children of a
 // family that no ray of it can come near: one test per child instead of one per child and
 // ray. Conservative, so that the walks stay bit-identical to the single-ray walk: a skipped
-// child is one every ray's own test would have missed. Measured in docs/layouts.md (level-6
+// child is one every ray's own test would have missed. Measured in docs/experiments.md (level-6
 // render 0.0755 -> 0.069 s with flake-wide). Shared by flake-wide's and flake-procedural's
 // packet walks. Per-ISA code.
 

@@ -1,7 +1,7 @@
 #pragma once
 // The rule that sends a group of rays to the packet walk: every direction within about 8
 // degrees of the first ray's, every origin within 4 (the flake's scale) of its origin.
-// Measured (docs/layouts.md): primary and shadow rays of a 16 x 16 tile pass it and run
+// Measured (docs/experiments.md): primary and shadow rays of a 16 x 16 tile pass it and run
 // 1.5-2.5x faster as packets; random rays fail it and run 1.4-1.6x faster one at a time.
 // An origin limit of 0.5 sent some shadow groups to the single walk, for nothing. Shared by
 // flake-wide and flake-procedural. Per-ISA code.

@@ -18,11 +18,11 @@ namespace sphereflake {
 
 class FlakeProcedural final : public LayoutBackend<procedural::ProceduralKernels> {
   public:
-    /// `options`: "isa=sse2|avx2|avx512", "walk=auto|single|packet" and "flight=1|2|4|8",
+    /// `options`: "isa=sse2|avx2|avx512", and "walk=auto|single|packet",
     /// comma separated.
     FlakeProcedural(std::string_view key, std::string_view options)
         : LayoutBackend(key, options, procedural::procedural_kernels) {}
-    /// The scene's tables: the same few hundred bytes at every level.
+    /// The scene's tables: the same 1,216 bytes at every level (no sphere).
     static std::uint64_t estimate_bytes(int level);
 
   private:

@@ -2,7 +2,7 @@
 // The procedural flake's data, shared by the backend (which fills it) and the walks compiled
 // once per ISA (which only read it). No sphere is stored: a walk places each family it
 // visits from its parent's double centre and axis with the generator's own arithmetic
-// (core/flake_ring.h), so these few hundred bytes are the whole scene.
+// (core/flake_ring.h), so these 1,216 bytes (static_assert below) are the whole scene.
 
 #include <array>
 #include <cstdint>
@@ -30,6 +30,7 @@ struct ProceduralDepth {
     double inverse_radius;  ///< 1.0 / double(radius), as to_double_hit() computes it
     float reach;            ///< the bound's radius, or the sphere's for leaves (packet_beam.h)
 };
+static_assert(sizeof(ProceduralDepth) == 48);
 
 struct ProceduralScene {
     int level = 0;
@@ -37,8 +38,8 @@ struct ProceduralScene {
     std::array<ProceduralDepth, kMaxProceduralLevel> depths{};
     detail::RingTables ring;  ///< the generator's ring tables, aligned for the lane loads
     WalkRule rule = WalkRule::kAuto;
-    int in_flight = 4;  ///< single rays stepped in turn: 1, 2, 4 or 8 (LayoutOptions)
 };
+static_assert(sizeof(ProceduralScene) == 1216);
 
 /// The walks of one ISA variant (no build: the tables are filled on the host side).
 using ProceduralKernels = LayoutKernels<ProceduralScene>;

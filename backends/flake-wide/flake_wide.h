@@ -15,7 +15,7 @@ namespace sphereflake {
 
 class FlakeWide final : public LayoutBackend<wide::WideKernels> {
   public:
-    /// `options`: "isa=sse2|avx2|avx512", "walk=auto|single|packet" and "flight=1|2|4|8",
+    /// `options`: "isa=sse2|avx2|avx512", and "walk=auto|single|packet",
     /// comma separated.
     FlakeWide(std::string_view key, std::string_view options)
         : LayoutBackend(key, options, wide::wide_kernels) {}

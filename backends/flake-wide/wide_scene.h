@@ -36,6 +36,7 @@ struct WideDepth {
     /// bound's radius, or the sphere's for leaves (the packet walk's beam test).
     float reach;
 };
+static_assert(sizeof(WideDepth) == 32);
 
 struct WideScene {
     const Family* families = nullptr;
@@ -44,7 +45,6 @@ struct WideScene {
     glm::vec3 root_center{0.0f};
     std::array<WideDepth, kMaxFlakeLevel> depths{};
     WalkRule rule = WalkRule::kAuto;
-    int in_flight = 4;  ///< single rays stepped in turn: 1, 2, 4 or 8 (LayoutOptions)
 };
 
 /// The walks of one ISA variant; `build` writes every family of the flake

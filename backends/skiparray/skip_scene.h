@@ -29,6 +29,7 @@ struct SkipDepth {
     float bound_sq;      ///< squared bound radius, padded to stay conservative; 0 for leaves
     std::uint32_t skip;  ///< slots to the next subtree: the exact subtree size
 };
+static_assert(sizeof(SkipDepth) == 16);
 
 namespace skip {
 

@@ -20,7 +20,7 @@ namespace {
 using namespace ::sphereflake::SPHEREFLAKE_ISA_NS;
 
 // One register of lanes: 4 with SSE2, 8 with AVX2, 16 with AVX-512 (16 measured 4-7% faster
-// than 8 at levels 6 and 8, docs/layouts.md). Eight lanes split over SSE registers measured
+// than 8 at levels 6 and 8, docs/experiments.md). Eight lanes split over SSE registers measured
 // slower than one ray at a time.
 constexpr int W = kWidth;
 using F = Floats<W>;

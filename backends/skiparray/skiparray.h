@@ -1,7 +1,7 @@
 #pragma once
 // skiparray: the 2005 stackless skip-array walk in float, over 16-byte nodes, with tight
 // per-depth bounds and the shared robust sphere test, walked by packets of rays (4 lanes with
-// SSE2, 8 with AVX2 and AVX-512). Walks for every ISA are built in (skip_walk.cpp); the
+// SSE2, 8 with AVX2, 16 with AVX-512). Walks for every ISA are built in (skip_walk.cpp); the
 // widest the CPU runs is used unless "isa=" forces one.
 
 #include <string_view>
