@@ -67,18 +67,21 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
     int top = 0;
     stack[top++] = Entry{tnear, splat<W>(INFINITY), live, 0.0f, source.root(), 0};
     while (top > 0) {
-        const Entry e = stack[--top];  // a copy: the pushes below overwrite its slot
+        // The popped slot is read here, before any push can overwrite it; what the visit
+        // needs later (the node, its depth) is copied out.
+        const Entry& popped = stack[--top];
         // Rays whose closest hit lies before the bound's entry drop out: b - sqrt(disc) >
         // closest, squared as in the single walk (a tie is kept: a lower id may lie there).
-        const Floats<W> to_far = e.along - closest;
+        const Floats<W> to_far = popped.along - closest;
         const unsigned beyond = cmp_bits<Cmp::kGt, W>(to_far, splat<W>(0.0f)) &
-                                cmp_bits<Cmp::kGt, W>(to_far * to_far, e.disc);
-        const unsigned active = e.rays & live & ~beyond;
+                                cmp_bits<Cmp::kGt, W>(to_far * to_far, popped.disc);
+        const unsigned active = popped.rays & live & ~beyond;
         if (!active) continue;
-        const int depth = e.depth + 1;  // the children's depth
+        const typename Source::Node node = popped.node;
+        const int depth = popped.depth + 1;  // the children's depth
         const auto& child = source.depth(depth);
         const bool inner = depth + 1 < source.level();
-        const auto family = source.open(e.node, e.depth);
+        const auto family = source.open(node, depth - 1);
         const unsigned near_children = beam_meets_family<W>(
             beam,
             [&](int c, Floats<W>& x, Floats<W>& y, Floats<W>& z) {
