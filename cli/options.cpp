@@ -1,5 +1,6 @@
 #include "cli/options.h"
 
+#include <cmath>
 #include <cstdint>
 #include <optional>
 
@@ -53,7 +54,10 @@ CLI::Option* add_real_option(CLI::App& command, const std::string& name, double&
                                                  format_number(high) + ", got " + quoted(text));
         target = *value;
     };
-    return command.add_option_function<std::string>(name, read, help)->type_name("FLOAT");
+    CLI::Option* option =
+        command.add_option_function<std::string>(name, read, help)->type_name("FLOAT");
+    if (std::isfinite(target)) option->default_str(format_number(target));  // not --hard-fail's
+    return option;
 }
 
 }  // namespace
@@ -134,17 +138,13 @@ void parse_size(const std::string& text, View& view) {
 void add_tolerance_options(CLI::App& command, Tolerance& t) {
     add_real_option(command, "--fail", t.fail, 0.0, 1.0,
                     "A pixel fails when a channel differs by more than this fraction of "
-                    "full scale")
-        ->default_str(format_number(t.fail));
+                    "full scale");
     add_real_option(command, "--fail-percent", t.fail_percent, 0.0, 100.0,
-                    "Share of failing pixels allowed, in percent")
-        ->default_str(format_number(t.fail_percent));
+                    "Share of failing pixels allowed, in percent");
     add_real_option(command, "--warn", t.warn, 0.0, 1.0,
-                    "A pixel warns when a channel differs by more than this (idiff's tier)")
-        ->default_str(format_number(t.warn));
+                    "A pixel warns when a channel differs by more than this (idiff's tier)");
     add_real_option(command, "--warn-percent", t.warn_percent, 0.0, 100.0,
-                    "Share of warning pixels allowed before WARNING, in percent")
-        ->default_str(format_number(t.warn_percent));
+                    "Share of warning pixels allowed before WARNING, in percent");
     add_real_option(command, "--hard-fail", t.hard_fail, 0.0, 1e30,
                     "Fail when any channel of any pixel differs by more than this");
 }
