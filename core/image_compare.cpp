@@ -73,10 +73,12 @@ OIIO::ImageBuf as_buffer(const Image& image) {
     return buffer;
 }
 
-/// Counts the pixels with a NaN or infinite channel in `a` or `b` into `d`, and sets every
-/// channel of those pixels to 0 in both, so that OpenImageIO's statistics (which a NaN
-/// turns into NaN, and whose thresholds a NaN never exceeds) cover the finite rest.
-void set_aside_non_finite(OIIO::ImageBuf& a, OIIO::ImageBuf& b, ImageDifference& d) {
+/// Counts the pixels with a NaN or infinite channel in `a` or `b` into `d`. Where there are
+/// some, fills `a_finite` and `b_finite` with copies whose every channel of those pixels is
+/// 0, so that OpenImageIO's statistics (which a NaN turns into NaN, and whose thresholds a
+/// NaN never exceeds) cover the finite rest; returns whether it did.
+bool set_aside_non_finite(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, ImageDifference& d,
+                          OIIO::ImageBuf& a_finite, OIIO::ImageBuf& b_finite) {
     const OIIO::ROI roi = a.roi();
     const auto channels = static_cast<std::size_t>(roi.nchannels());
     std::vector<float> va(roi.npixels() * channels), vb(va.size());
@@ -94,18 +96,26 @@ void set_aside_non_finite(OIIO::ImageBuf& a, OIIO::ImageBuf& b, ImageDifference&
         std::fill_n(va.begin() + p * channels, channels, 0.0f);
         std::fill_n(vb.begin() + p * channels, channels, 0.0f);
     }
-    if (d.non_finite == 0) return;
-    a.set_pixels(roi, OIIO::TypeDesc::FLOAT, va.data());
-    b.set_pixels(roi, OIIO::TypeDesc::FLOAT, vb.data());
+    if (d.non_finite == 0) return false;
+    a_finite.reset(a.spec());
+    b_finite.reset(b.spec());
+    a_finite.set_pixels(roi, OIIO::TypeDesc::FLOAT, va.data());
+    b_finite.set_pixels(roi, OIIO::TypeDesc::FLOAT, vb.data());
+    return true;
 }
 
-ImageDifference compare_buffers(OIIO::ImageBuf a, OIIO::ImageBuf b, const Tolerance& t) {
+ImageDifference compare_buffers(const OIIO::ImageBuf& a_given, const OIIO::ImageBuf& b_given,
+                                const Tolerance& t) {
     ImageDifference d;
-    d.pixels = static_cast<std::uint64_t>(a.spec().width) * a.spec().height;
-    d.channels_a = a.spec().nchannels;
-    d.channels_b = b.spec().nchannels;
+    d.pixels = static_cast<std::uint64_t>(a_given.spec().width) * a_given.spec().height;
+    d.channels_a = a_given.spec().nchannels;
+    d.channels_b = b_given.spec().nchannels;
     if (d.channels_a != d.channels_b) return d;
-    set_aside_non_finite(a, b, d);
+    // Copies only where a pixel is not finite: the usual pictures are compared as given.
+    OIIO::ImageBuf a_finite, b_finite;
+    const bool set_aside = set_aside_non_finite(a_given, b_given, d, a_finite, b_finite);
+    const OIIO::ImageBuf& a = set_aside ? a_finite : a_given;
+    const OIIO::ImageBuf& b = set_aside ? b_finite : b_given;
     // OpenImageIO counts a pixel once, in the first tier it reaches (fail before warn);
     // a pixel over the fail threshold also counts as a warning here, as a person reads it.
     const IBA::CompareResults any = IBA::compare(a, b, 0.0f, 0.0f);

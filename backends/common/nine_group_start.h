@@ -168,9 +168,8 @@ void start_group(GroupStart<W, Source>& g, const FloatRayLanes<W>& r,
                 Floats<W> x, y, z;
                 families.centre(k, x, y, z);
                 proj[k] = project_lanes<W>(r.ox, r.oy, r.oz, r.dx, r.dy, r.dz, x, y, z);
-                unsigned lanes = second;
                 offer_sphere(
-                    proj[k], radius_sq, lanes,
+                    proj[k], radius_sq, second,
                     [&](int l) { return families.first_id(l) + Id(k) * child.id_step; },
                     [&](int l) { return glm::vec3(x[l], y[l], z[l]); }, 2);
                 if constexpr (AnyHit) second &= visiting;
