@@ -26,6 +26,10 @@ const char* to_string(RayKind kind) {
             return "shadow";
         case RayKind::kRandom:
             return "random";
+        case RayKind::kReflect:
+            return "reflect";
+        case RayKind::kLights:
+            return "lights";
     }
     return "?";
 }

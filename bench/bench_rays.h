@@ -10,8 +10,19 @@
 
 namespace sphereflake::bench {
 
-/// What a trace benchmark shoots.
-enum class RayKind { kPrimary, kShadow, kRandom };
+/// What a trace benchmark shoots: the 2005 view's primary and shadow rays, seeded random
+/// rays, and the balls scene's reflection rays (every depth) and shadow rays toward its
+/// three lights, captured from a render.
+enum class RayKind { kPrimary, kShadow, kRandom, kReflect, kLights };
+
+/// Whether `kind` is traced on the balls scene's flake (SPD's placement).
+inline bool on_balls(RayKind kind) {
+    return kind == RayKind::kReflect || kind == RayKind::kLights;
+}
+/// Whether `kind` asks any-hit queries.
+inline bool any_hit(RayKind kind) {
+    return kind == RayKind::kShadow || kind == RayKind::kLights;
+}
 
 const char* to_string(RayKind kind);
 

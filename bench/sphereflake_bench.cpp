@@ -29,6 +29,7 @@
 
 #include <benchmark/benchmark.h>
 #include <tbb/info.h>
+#include <tbb/task_arena.h>
 
 #include "backends/common/isa.h"
 #include "backends/registry.h"
@@ -36,6 +37,7 @@
 #include "bench/bench_rays.h"
 #include "core/blas_threads.h"
 #include "core/flake.h"
+#include "core/scene_renderer.h"
 
 namespace sphereflake::bench {
 namespace {
@@ -75,14 +77,24 @@ LevelState& state_for(int level) {
     return g_state;
 }
 
-const Backend& scene(const std::string& key, int level) {
+/// `key`'s structure of the 2005 flake, or (`balls`) of SPD's; built on first use.
+const Backend& scene(const std::string& key, int level, bool balls = false) {
     auto& scenes = state_for(level).scenes;
-    auto& slot = scenes[key];
+    auto& slot = scenes[balls ? key + "@balls" : key];
     if (!slot) {
         slot = create_backend(key);
-        slot->build(level);
+        slot->build(level, balls ? Placement::kSpd : Placement::k2005);
     }
     return *slot;
+}
+
+/// The balls scene's secondary rays at the bench's view side, captured once per level
+/// from the reference (exact against bruteforce) and untimed.
+void capture_balls_rays(LevelState& s, int level) {
+    SecondaryRays captured = capture_secondary_rays(scene(kReference, level, true),
+                                                    scene_balls(), View{g_image, g_image, 1});
+    s.rays.emplace(RayKind::kReflect, std::move(captured.reflected));
+    s.rays.emplace(RayKind::kLights, std::move(captured.shadow));
 }
 
 const std::vector<Ray>& rays(RayKind kind, int level) {
@@ -100,6 +112,10 @@ const std::vector<Ray>& rays(RayKind kind, int level) {
         case RayKind::kRandom:
             set = random_rays(std::size_t(g_image) * g_image, kRandomSeed);
             break;
+        case RayKind::kReflect:
+        case RayKind::kLights:
+            capture_balls_rays(s, level);
+            return s.rays.at(kind);
     }
     return s.rays.emplace(kind, std::move(set)).first->second;
 }
@@ -111,12 +127,12 @@ std::string check_answers(const std::string& key, RayKind kind, int level) {
     bool& done = s.checked[{key, kind}];
     if (done) return "";
     done = true;
-    const bool any_hit = kind == RayKind::kShadow;
+    const bool any = any_hit(kind), balls = on_balls(kind);
     const std::vector<Ray>& set = rays(kind, level);
     if (!s.reference.count(kind))
-        s.reference[kind] = trace(scene(kReference, level), set, any_hit, 2, true);
+        s.reference[kind] = trace(scene(kReference, level, balls), set, any, 2, true);
     const HitChecksum& want = s.reference[kind];
-    const HitChecksum got = trace(scene(key, level), set, any_hit, 2, true);
+    const HitChecksum got = trace(scene(key, level, balls), set, any, 2, true);
     const bool exact_family = find_backend(key)->oracle == find_backend(kReference)->oracle;
     if (exact_family ? got == want : got.agreement(want) >= kMinAgreement) return "";
     char message[256];
@@ -154,13 +170,13 @@ void trace_benchmark(benchmark::State& state, std::string key, int level, RayKin
         state.SkipWithError(error.c_str());
         return;
     }
-    const Backend& backend = scene(key, level);
+    const Backend& backend = scene(key, level, on_balls(kind));
     const std::vector<Ray>& set = rays(kind, level);
-    for (auto _ : state) trace(backend, set, kind == RayKind::kShadow, threads, false);
+    for (auto _ : state) trace(backend, set, any_hit(kind), threads, false);
     // Work per ray, from the counting instantiation of the walk, once per level and kind.
     auto& counts = state_for(level).counts;
     const auto slot = std::make_pair(key, kind);
-    if (!counts.count(slot)) counts[slot] = count_work(backend, set, kind == RayKind::kShadow);
+    if (!counts.count(slot)) counts[slot] = count_work(backend, set, any_hit(kind));
     if (const auto& c = counts[slot]) {
         state.counters["nodes_per_ray"] = double(c->nodes) / double(c->rays);
         state.counters["sphere_tests_per_ray"] = double(c->sphere_tests) / double(c->rays);
@@ -175,6 +191,22 @@ void trace_benchmark(benchmark::State& state, std::string key, int level, RayKin
     state.counters["rays"] = double(set.size());
     state.counters["bytes_per_sphere"] =
         double(stats.memory_bytes) / double(stats.sphere_count);
+}
+
+/// The balls scene rendered whole (its default view, 512 x 512 corners-traced) on `threads`
+/// threads: eye rays, reflections, shadow rays and the floor, as `sphereflake render
+/// --scene balls` does.
+void render_benchmark(benchmark::State& state, std::string key, int level, int threads) {
+    const Backend& backend = scene(key, level, true);
+    const Scene& balls = scene_balls();
+    const View view{balls.default_size, balls.default_size, 1};
+    tbb::task_arena arena(threads);
+    RenderStats stats;
+    for (auto _ : state)
+        arena.execute([&] { stats = render_scene(backend, balls, view).stats; });
+    state.counters["rays"] = double(stats.rays());
+    state.counters["rays_per_second"] =
+        benchmark::Counter(double(stats.rays()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 /// Min and max beside Google Benchmark's mean, median, stddev and cv: the spread the report
@@ -227,8 +259,10 @@ void register_benchmarks() {
         for (const std::string& key : bench_specs()) {
             const BackendInfo& info = *find_backend(key);
             if (info.key.rfind("bruteforce", 0) == 0 || level > info.max_level) continue;
-            for (RayKind kind : {RayKind::kPrimary, RayKind::kShadow, RayKind::kRandom})
-                for (int threads : thread_counts)
+            for (RayKind kind : {RayKind::kPrimary, RayKind::kShadow, RayKind::kRandom,
+                                 RayKind::kReflect, RayKind::kLights})
+                for (int threads : thread_counts) {
+                    if (on_balls(kind) && level != 6 && level != 8 && level != 9) continue;
                     with_spread(
                         benchmark::RegisterBenchmark(
                             ("BM_Trace/" + key + "/level:" + std::to_string(level) +
@@ -239,6 +273,18 @@ void register_benchmarks() {
                         ->UseRealTime()
                         // 5 repetitions of at least 0.1 s: the spread comes from the
                         // repetitions, and small levels do not take minutes.
+                        ->MinTime(0.1)
+                        ->Repetitions(kTraceRepetitions);
+                }
+            if (level == 5 || level == 7 || level == 9)
+                for (int threads : thread_counts)
+                    with_spread(benchmark::RegisterBenchmark(
+                                    ("BM_Render/" + key + "/level:" + std::to_string(level) +
+                                     "/scene:balls/workers:" + std::to_string(threads))
+                                        .c_str(),
+                                    render_benchmark, key, level, threads))
+                        ->Unit(benchmark::kMillisecond)
+                        ->UseRealTime()
                         ->MinTime(0.1)
                         ->Repetitions(kTraceRepetitions);
         }

@@ -28,10 +28,18 @@ struct DiffOptions {
     bool only_if_different = false;  ///< --od: write it only when the images differ
 };
 
+struct ExportOptions {
+    std::string scene = "2005";
+    int level = 0;  ///< 0: the scene's default
+    std::string output;
+    bool quiet = false;
+};
+
 int run_render(RenderOptions& options);
+int run_export(ExportOptions& options);
 int run_compare(CompareOptions& options);
 int run_diff(DiffOptions& options);
 int run_backends();
-int run_info(int level);
+int run_info(const std::string& scene, int level);
 
 }  // namespace sphereflake::cli

@@ -20,6 +20,7 @@
 #include "core/cost_map.h"
 #include "core/image_io.h"
 #include "core/renderer.h"
+#include "core/scene_renderer.h"
 
 namespace sphereflake::cli {
 namespace {
@@ -143,11 +144,15 @@ void print_table(const std::vector<Row>& rows) {
 }
 
 nlohmann::ordered_json table_json(const CompareOptions& o, const std::vector<Row>& rows) {
-    nlohmann::ordered_json out = {
-        {"level", o.render.level},           {"width", o.render.view.width},
-        {"height", o.render.view.height},    {"spp", o.render.view.spp},
-        {"fail", o.tolerance.fail},          {"fail_percent", o.tolerance.fail_percent},
-        {"reference", rows.front().backend}, {"backends", nlohmann::json::array()}};
+    nlohmann::ordered_json out = {{"scene", o.render.scene},
+                                  {"level", o.render.level},
+                                  {"width", o.render.view.width},
+                                  {"height", o.render.view.height},
+                                  {"spp", o.render.view.spp},
+                                  {"fail", o.tolerance.fail},
+                                  {"fail_percent", o.tolerance.fail_percent},
+                                  {"reference", rows.front().backend},
+                                  {"backends", nlohmann::json::array()}};
     for (const Row& r : rows)
         out["backends"].push_back({
             {"backend", r.backend},
@@ -197,13 +202,14 @@ Image render_row(const CompareOptions& o, Row& row, TerminalProgress& progress,
     const std::string name = position + " " + row.backend;
     progress.stage(name + ": building level " + std::to_string(o.render.level));
     std::unique_ptr<Backend> backend = create_backend(row.backend);
-    backend->build(o.render.level);
+    const Scene& scene = *find_scene(o.render.scene);
+    backend->build(o.render.level, scene.placement);
     progress.label(name);
     RenderResult result =
         progress.active()
-            ? render(*backend, o.render.view,
-                     [&](auto done, auto total) { progress.rendered(done, total); })
-            : render(*backend, o.render.view);
+            ? render_scene(*backend, scene, o.render.view,
+                           [&](auto done, auto total) { progress.rendered(done, total); })
+            : render_scene(*backend, scene, o.render.view);
     row.build = backend->stats();
     row.render = result.stats;
     if (!row.heatmap_png.empty()) {
@@ -248,6 +254,11 @@ void print_heatmap_gaps(const CompareOptions& o, const std::vector<Row>& rows) {
 int run_compare(CompareOptions& o) {
     // Not finish_render_options(): render's --backend (flake-wide by default) is not one of
     // compare's, and must not refuse a level that only others take (12: flake-procedural).
+    const Scene& scene = apply_scene(o.render);
+    if (scene.corner_rays && !o.heatmap.empty())
+        throw UsageError(
+            "--heatmap: the balls scene's walk is not counted per pixel yet; use "
+            "the 2005 scene");
     const std::vector<std::string> specs = chosen_backends(o);
     if (specs.empty()) {
         int deepest = 0;

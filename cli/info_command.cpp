@@ -8,6 +8,7 @@
 #include "cli/format.h"
 #include "core/flake.h"
 #include "core/memory.h"
+#include "core/scene.h"
 
 namespace sphereflake::cli {
 
@@ -17,8 +18,9 @@ int run_backends() {
     return kExitOk;
 }
 
-int run_info(int level) {
-    std::printf("level %d: %s spheres\n", level,
+int run_info(const std::string& scene, int level) {
+    if (level == 0) level = find_scene(scene)->default_level;
+    std::printf("scene %s, level %d: %s spheres\n", scene.c_str(), level,
                 format_count(flake_sphere_count(level)).c_str());
     const auto available = available_memory_bytes();
     if (available) std::printf("memory available: %s\n", format_bytes(*available).c_str());

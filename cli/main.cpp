@@ -104,10 +104,22 @@ int main(int argc, char** argv) {
 
     CLI::App* backends_cmd = app.add_subcommand("backends", "List backend keys");
 
-    int info_level = 6;
+    std::string info_scene = "2005";
+    int info_level = 0;
     CLI::App* info_cmd =
         app.add_subcommand("info", "Sphere count and estimated memory for each backend");
-    add_level_option(*info_cmd, info_level);
+    add_scene_option(*info_cmd, info_scene);
+    add_level_option(*info_cmd, info_level, "6 for 2005, 5 for balls");
+
+    ExportOptions export_options;
+    CLI::App* export_cmd =
+        app.add_subcommand("export", "Write the scene as an NFF file (SPD's format)");
+    add_scene_option(*export_cmd, export_options.scene);
+    add_level_option(*export_cmd, export_options.level, "6 for 2005, 5 for balls");
+    export_cmd->add_option("-o,--output", export_options.output, "The .nff file to write")
+        ->required()
+        ->check(non_empty());
+    export_cmd->add_flag("--quiet", export_options.quiet, "Print nothing after the export");
 
     try {
         app.parse(argc, argv);
@@ -129,7 +141,8 @@ int main(int argc, char** argv) {
         if (compare_cmd->parsed()) return run_compare(compare);
         if (diff_cmd->parsed()) return run_diff(diff);
         if (backends_cmd->parsed()) return run_backends();
-        if (info_cmd->parsed()) return run_info(info_level);
+        if (info_cmd->parsed()) return run_info(info_scene, info_level);
+        if (export_cmd->parsed()) return run_export(export_options);
         return kExitUsage;
     });
     if (const int signal_number = sphereflake::deferred_stop_signal())

@@ -71,22 +71,54 @@ const CLI::Validator& non_empty() {
     return check;
 }
 
-void add_level_option(CLI::App& command, int& level) {
+void add_level_option(CLI::App& command, int& level, const std::string& default_text) {
     add_whole_option(command, "--level", level, 1, kMaxCountableLevel,
-                     "Flake levels: (9^N - 1) / 8 spheres", whole_range(1, kMaxCountableLevel));
+                     "Flake levels: (9^N - 1) / 8 spheres", whole_range(1, kMaxCountableLevel))
+        ->default_str(default_text);
+}
+
+void add_scene_option(CLI::App& command, std::string& scene) {
+    command
+        .add_option("--scene", scene,
+                    "The scene: 2005 (the 2005 program's picture: level 6, 1024x1024, 4 spp, "
+                    "one directional light) or balls (SPD's sphereflake: level 5, 512x512, "
+                    "rays through the pixel corners, reflections to depth 5, 3 lights, a "
+                    "floor)")
+        ->check(CLI::Validator(
+            [](const std::string& name) -> std::string {
+                if (find_scene(name)) return "";
+                return "must be one of " + std::string(scene_names()) + ", got '" + name + "'";
+            },
+            ""))
+        ->capture_default_str();
+}
+
+const Scene& apply_scene(RenderOptions& o) {
+    const Scene& scene = *find_scene(o.scene);
+    if (o.level == 0) o.level = scene.default_level;
+    if (o.view.width == 0) o.view.width = o.view.height = scene.default_size;
+    if (scene.corner_rays && o.view.spp != 0)
+        throw UsageError("--spp: the " + o.scene +
+                         " scene traces rays through the pixel corners (SPD's rule) and "
+                         "takes no --spp; the 2005 scene takes 1, 4 or 16");
+    if (o.view.spp == 0) o.view.spp = scene.default_spp;
+    return scene;
 }
 
 void add_view_options(CLI::App& command, RenderOptions& o) {
-    add_level_option(command, o.level);
+    add_scene_option(command, o.scene);
+    add_level_option(command, o.level, "6 for 2005, 5 for balls");
     command
         .add_option_function<std::string>(
             "--size", [&o](const std::string& text) { parse_size(text, o.view); },
             "Image size: W (square) or WxH, at most 65536")
         ->type_name("W[xH]")
-        ->default_str(std::to_string(o.view.width));
+        ->default_str("1024 for 2005, 512 for balls");
     add_whole_option(command, "--spp", o.view.spp, 1, 16,
-                     "Samples per pixel: 1, 4 (the 2005 grid) or 16", "1, 4 or 16",
-                     [](long long spp) { return spp_is_supported(static_cast<int>(spp)); });
+                     "Samples per pixel: 1, 4 (the 2005 grid) or 16; the 2005 scene only",
+                     "1, 4 or 16",
+                     [](long long spp) { return spp_is_supported(static_cast<int>(spp)); })
+        ->default_str("4");
     add_whole_option(command, "--threads", o.threads, 0, 4096,
                      "Worker threads; 0 means all cores (more than the cores run as all cores)",
                      whole_range(0, 4096) + " (0 = all cores)");
@@ -150,9 +182,14 @@ void add_tolerance_options(CLI::App& command, Tolerance& t) {
 }
 
 void finish_render_options(RenderOptions& o) {
+    const Scene& scene = apply_scene(o);
     const BackendInfo* backend = find_backend(o.backend);
     if (const std::string error = level_error(*backend, o.backend, o.level); !error.empty())
         throw UsageError("--level: " + error);
+    if (scene.corner_rays && (o.count || !o.heatmap.empty()))
+        throw UsageError(std::string(o.count ? "--count" : "--heatmap") +
+                         ": the balls scene's walk is not counted per pixel yet; use the 2005 "
+                         "scene (the render summary counts its rays by kind)");
     if (!o.heatmap.empty()) {
         o.heatmap_kind = parse_cost_kind(o.heatmap);
         if (!o.heatmap_kind)

@@ -11,14 +11,17 @@
 #include "core/camera.h"
 #include "core/cost_map.h"
 #include "core/image_compare.h"
+#include "core/scene.h"
 
 namespace sphereflake::cli {
 
 inline constexpr int kMaxImageSide = 65536;
 
 struct RenderOptions {
-    int level = 6;
-    View view;
+    std::string scene = "2005";  ///< --scene: a name find_scene() knows
+    /// Each 0 until given or taken from the scene's defaults (apply_scene()).
+    int level = 0;
+    View view{0, 0, 0};
     std::string backend = std::string(kDefaultBackend);
     int threads = 0;     ///< 0: all cores
     std::string output;  ///< -o; empty: flake.png, or heatmap-KIND.png with --heatmap
@@ -33,8 +36,16 @@ struct RenderOptions {
 const CLI::Validator& non_empty();
 
 /// Adds --level to `command`, bound to `level`, accepting 1 to kMaxCountableLevel (each
-/// backend then names its own limit).
-void add_level_option(CLI::App& command, int& level);
+/// backend then names its own limit); `default_text` is what the help says the default is.
+void add_level_option(CLI::App& command, int& level, const std::string& default_text);
+
+/// Adds --scene, a name core/scene.h knows (2005 or balls), bound to `scene`.
+void add_scene_option(CLI::App& command, std::string& scene);
+
+/// The scene `o` names, after filling what the command line left at 0 (level, size, spp)
+/// with the scene's defaults; throws UsageError for an option the scene does not take
+/// (--spp for balls, which traces the pixels' corners).
+const Scene& apply_scene(RenderOptions& o);
 
 /// Adds what every rendering command takes: level, size, spp, threads.
 void add_view_options(CLI::App& command, RenderOptions& options);

@@ -18,6 +18,7 @@
 #include "core/cost_map.h"
 #include "core/image_io.h"
 #include "core/renderer.h"
+#include "core/scene_renderer.h"
 
 namespace sphereflake::cli {
 namespace {
@@ -28,12 +29,29 @@ std::uint64_t peak_rss_bytes() {
     return static_cast<std::uint64_t>(usage.ru_maxrss) * 1024;
 }
 
+/// The rays by kind, as SPD's table counts them, in total and per depth (the eye ray is
+/// depth 1).
+nlohmann::ordered_json rays_json(const RayCounts& c) {
+    nlohmann::ordered_json depths = nlohmann::ordered_json::array();
+    for (std::size_t d = 1; d < c.traced.size() && c.traced[d] > 0; ++d)
+        depths.push_back({{"depth", d},
+                          {"rays", c.traced[d]},
+                          {"hits", c.hits[d]},
+                          {"shadow", c.shadow[d]}});
+    return {{"eye", c.eye()},
+            {"eye_hits", c.eye_hits()},
+            {"reflected", c.reflected()},
+            {"shadow", c.shadow_total()},
+            {"by_depth", depths}};
+}
+
 /// What --stats says of every render: the run, the scene and the structure.
 nlohmann::ordered_json run_json(const RenderOptions& o, int threads, const BuildStats& build,
                                 const std::string& isa) {
     return {
         {"backend", o.backend},
         {"isa", isa},
+        {"scene", o.scene},
         {"level", o.level},
         {"spheres", build.sphere_count},
         {"width", o.view.width},
@@ -61,25 +79,59 @@ nlohmann::ordered_json stats_json(const RenderOptions& o, int threads, const Bui
     stats["primary_rays"] = render.primary_rays;
     stats["shadow_rays"] = render.shadow_rays;
     stats["rays"] = render.rays();
+    stats["rays_by_kind"] = rays_json(render.counts);
     stats["mrays_per_second"] = render.mrays_per_second();
     add_memory_and_output(stats, o, build);
     return stats;
 }
 
+/// SPD's published counts for its balls scene at SF 4, 512 x 512 (SPD-BALLS.md), beside
+/// this render's when it is that render.
+void print_spd_comparison(const RenderOptions& o, const RayCounts& c) {
+    if (o.scene != "balls" || o.level != 5 || o.view.width != 512 || o.view.height != 512)
+        return;
+    struct Row {
+        const char* kind;
+        std::uint64_t ours, spd;
+    };
+    const Row rows[] = {{"eye hits", c.eye_hits(), 263169},
+                        {"reflected", c.reflected(), 175095},
+                        {"shadow", c.shadow_total(), 954368}};
+    std::printf("  vs SPD      ");
+    for (const Row& r : rows)
+        std::printf("%s %s (SPD %s, %+.2f%%)%s", r.kind, format_count(r.ours).c_str(),
+                    format_count(r.spd).c_str(), 100.0 * (double(r.ours) / double(r.spd) - 1),
+                    &r == &rows[2] ? "\n" : "; ");
+}
+
 void print_summary(const RenderOptions& o, int threads, const BuildStats& build,
                    const RenderStats& render, const std::string& isa) {
-    std::printf("sphereflake render: level %d, %dx%d, %d spp, backend %s%s%s, %d thread%s\n",
-                o.level, o.view.width, o.view.height, o.view.spp, o.backend.c_str(),
-                isa.empty() ? "" : " isa ", isa.c_str(), threads, threads == 1 ? "" : "s");
+    const bool corners = find_scene(o.scene)->corner_rays;
+    std::printf(
+        "sphereflake render: scene %s, level %d, %dx%d, %s, backend %s%s%s, %d thread%s\n",
+        o.scene.c_str(), o.level, o.view.width, o.view.height,
+        corners ? "pixel corners" : (std::to_string(o.view.spp) + " spp").c_str(),
+        o.backend.c_str(), isa.empty() ? "" : " isa ", isa.c_str(), threads,
+        threads == 1 ? "" : "s");
     std::printf("  spheres     %s\n", format_count(build.sphere_count).c_str());
     std::printf("  memory      %s (%.1f bytes/sphere)\n",
                 format_bytes(build.memory_bytes).c_str(),
                 double(build.memory_bytes) / double(build.sphere_count));
     std::printf("  build       %.3f s\n", build.build_seconds);
     std::printf("  render      %.3f s\n", render.render_seconds);
-    std::printf("  rays        %s (%s primary, %s shadow)\n",
-                format_count(render.rays()).c_str(), format_count(render.primary_rays).c_str(),
-                format_count(render.shadow_rays).c_str());
+    if (corners) {
+        const RayCounts& c = render.counts;
+        std::printf("  rays        %s (%s eye, %s of them hit; %s reflected; %s shadow)\n",
+                    format_count(render.rays()).c_str(), format_count(c.eye()).c_str(),
+                    format_count(c.eye_hits()).c_str(), format_count(c.reflected()).c_str(),
+                    format_count(c.shadow_total()).c_str());
+        print_spd_comparison(o, c);
+    } else {
+        std::printf("  rays        %s (%s primary, %s shadow)\n",
+                    format_count(render.rays()).c_str(),
+                    format_count(render.primary_rays).c_str(),
+                    format_count(render.shadow_rays).c_str());
+    }
     std::printf("  throughput  %.2f Mrays/s\n", render.mrays_per_second());
     std::printf("  wrote       %s\n", o.output.c_str());
 }
@@ -177,14 +229,15 @@ int run_render(RenderOptions& o) {
     TerminalProgress progress;
     progress.stage(o.backend + ": building level " + std::to_string(o.level));
     std::unique_ptr<Backend> backend = create_backend(o.backend);
-    backend->build(o.level);
+    const Scene& scene = *find_scene(o.scene);
+    backend->build(o.level, scene.placement);
     if (o.heatmap_kind) return run_heatmap(o, files, *backend, progress, threads);
     progress.label(o.backend);
     const RenderResult result =
         progress.active()
-            ? render(*backend, o.view,
-                     [&](auto done, auto total) { progress.rendered(done, total); })
-            : render(*backend, o.view);
+            ? render_scene(*backend, scene, o.view,
+                           [&](auto done, auto total) { progress.rendered(done, total); })
+            : render_scene(*backend, scene, o.view);
     std::optional<TraversalCounts> counts;
     if (o.count) {
         progress.stage(o.backend + ": counting the walk's work (untimed)");

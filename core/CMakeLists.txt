@@ -15,6 +15,10 @@ add_library(sphereflake_core STATIC
     image_io.cpp
     memory.cpp
     renderer.cpp
+    corner_camera.cpp
+    nff_export.cpp
+    scene_renderer.cpp
+    scene.cpp
     shading.cpp)
 add_library(sphereflake::core ALIAS sphereflake_core)
 target_include_directories(sphereflake_core PUBLIC ${PROJECT_SOURCE_DIR})

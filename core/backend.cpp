@@ -3,11 +3,13 @@
 #include <chrono>
 #include <string>
 
+#include "core/flake.h"
+
 namespace sphereflake {
 
-void Backend::build(int level) {
+void Backend::build(int level, Placement placement) {
     const auto start = std::chrono::steady_clock::now();
-    BuildStats stats = build_structure(level);
+    BuildStats stats = build_structure(FlakeLayout(level, placement));
     stats.build_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     stats_ = stats;

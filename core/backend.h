@@ -11,9 +11,12 @@
 #include <string_view>
 #include <vector>
 
+#include "core/placement.h"
 #include "core/ray.h"
 
 namespace sphereflake {
+
+class FlakeLayout;
 
 /// How the renderer starts a shadow ray from a hit point.
 enum class ShadowRule {
@@ -54,8 +57,9 @@ class Backend {
   public:
     virtual ~Backend() = default;
 
-    /// Generates the flake of `level` levels into this backend's own structure.
-    void build(int level);
+    /// Generates the flake of `level` levels, placed by `placement`, into this backend's own
+    /// structure.
+    void build(int level, Placement placement = Placement::k2005);
     const BuildStats& stats() const { return stats_; }
 
     /// Closest hit of each ray; a miss leaves `sphere == kNoSphere`.
@@ -77,8 +81,8 @@ class Backend {
     }
 
   protected:
-    /// Builds the structure and returns its memory and node count.
-    virtual BuildStats build_structure(int level) = 0;
+    /// Builds the structure of `layout`'s flake and returns its memory and node count.
+    virtual BuildStats build_structure(const FlakeLayout& layout) = 0;
 
   private:
     BuildStats stats_;

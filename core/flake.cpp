@@ -7,24 +7,36 @@
 
 #include "core/exact_math.h"
 #include "core/flake_ring.h"
+#include "core/flake_spd.h"
+#include "core/placement_tables.h"
 
 namespace sphereflake {
 
-FlakeLayout::FlakeLayout(int level) : level_(level) {
+FlakeLayout::FlakeLayout(int level, Placement placement)
+    : level_(level), placement_(placement) {
     if (level < 1 || level > kMaxProceduralLevel)
         throw std::invalid_argument("a flake layout takes levels 1 to " +
                                     std::to_string(kMaxProceduralLevel) + ", got " +
                                     std::to_string(level));
     std::uint64_t skip = flake_sphere_count(level);
-    double radius = 1.0;
+    const bool spd = placement == Placement::kSpd;
+    double radius = spd ? 0.5 : 1.0, distance = 0.0;
     for (int d = 0; d < level; ++d) {
         const int height = level - d;
         // The 2005 program passes (parent_skip - 9) / 9 down, at least 1, and leaves get 1.
         if (d > 0) skip = std::max<std::uint64_t>((skip - 9) / 9, 1);
-        depths_[static_cast<std::size_t>(d)] =
-            FlakeDepth{radius, height, flake_sphere_count(height), height == 1 ? 1 : skip};
-        radius = (radius * 1) / 3;
+        depths_[static_cast<std::size_t>(d)] = FlakeDepth{
+            radius, distance, height, flake_sphere_count(height), height == 1 ? 1 : skip};
+        // Each rule's own operations: 2005 divides by 3 and adds the radii, SPD multiplies
+        // by 1/3 and scales the parent's radius by 1 + 1/3 (balls.c).
+        const double child = spd ? radius * (1.0 / 3.0) : (radius * 1) / 3;
+        distance = spd ? radius * (1.0 + 1.0 / 3.0) : radius + child;
+        radius = child;
     }
+}
+
+glm::dvec3 FlakeLayout::root_axis() const {
+    return placement_ == Placement::kSpd ? glm::dvec3(0.0, 0.0, 1.0) : flake_root_axis();
 }
 
 glm::dvec3 flake_root_axis() {
@@ -70,13 +82,49 @@ RingTables ring_tables() {
     return tables;
 }
 
-std::array<ChildPlacement, 9> place_children(const glm::dvec3& center, const glm::dvec3& axis,
-                                             double radius, double child_radius) {
+const SpdDirections& spd_directions() {
+    static const SpdDirections directions = [] {
+        SpdDirections o;
+        const double deg = M_PI / 180, upper_z = std::sqrt(2.0 / 3.0),
+                     upper_xy = std::sqrt(1.0 / 3.0);
+        for (int k = 0; k < 3; ++k) {
+            const double azimuth[3] = {45.0 + 120 * k, 15.0 + 120 * k, 75.0 + 120 * k};
+            for (int m = 0; m < 3; ++m) {
+                const double xy = m == 0 ? upper_xy : 1.0;
+                o.x[3 * k + m] = xy * std::cos(azimuth[m] * deg);
+                o.y[3 * k + m] = xy * std::sin(azimuth[m] * deg);
+                o.z[3 * k + m] = m == 0 ? upper_z : 0.0;
+            }
+        }
+        return o;
+    }();
+    return directions;
+}
+
+PlacementTables placement_tables(Placement rule) {
+    PlacementTables tables;
+    tables.rule = rule;
+    tables.ring = ring_tables();
+    tables.spd = spd_directions();
+    return tables;
+}
+
+std::array<ChildPlacement, 9> place_children(Placement rule, const glm::dvec3& center,
+                                             const glm::dvec3& axis, double distance) {
+    std::array<ChildPlacement, 9> children;
+    if (rule == Placement::kSpd) {
+        static const SpdDirections& o = spd_directions();
+        const SpdFrame frame = spd_frame(axis);
+        for (std::size_t i = 0; i < 9; ++i) {
+            ChildPlacement& c = children[i];
+            spd_child_lanes(frame, o.x[i], o.y[i], o.z[i], center, distance, c.center.x,
+                            c.center.y, c.center.z, c.axis.x, c.axis.y, c.axis.z);
+        }
+        return children;
+    }
     static const RingAngles& ring = ring_angles();
     const RingFrame frame = ring_frame(axis);
-    const double distance = radius + child_radius;
 
-    std::array<ChildPlacement, 9> children;
     for (std::size_t i = 0; i < 9; ++i) {
         const glm::dvec3 dir = child_direction(axis, frame, ring, i);
         children[i] = {child_center(center, dir, distance), dir};

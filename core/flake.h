@@ -11,6 +11,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/placement.h"
 #include "core/ray.h"
 
 namespace sphereflake {
@@ -53,23 +54,31 @@ struct FlakeNode {
 
 /// The parameters of every node at one depth of a flake of a given level.
 struct FlakeDepth {
-    double radius;               ///< sphere radius at this depth
+    double radius;  ///< sphere radius at this depth
+    /// How far a node of this depth sits from its parent's centre (0 for the root), as the
+    /// placement rule computes it: 2005 adds the two radii, SPD takes 4r/3 as r (1 + 1/3).
+    double distance;
     int height;                  ///< levels in a subtree rooted here (leaves: 1)
     std::uint64_t subtree_size;  ///< (9^height - 1) / 8: slots to the next subtree
     std::uint64_t skip_2005;     ///< the 2005 program's skip (one short for inner nodes)
 };
 
-/// Per-depth table of a flake: radius, height, exact skip and 2005 skip.
+/// Per-depth table of a flake: radius, distance, height, exact skip and 2005 skip, and
+/// the rule that places it. The root is at the origin for both rules.
 class FlakeLayout {
   public:
     /// `level` from 1 to kMaxProceduralLevel (std::invalid_argument otherwise).
-    explicit FlakeLayout(int level);
+    explicit FlakeLayout(int level, Placement placement = Placement::k2005);
     int level() const { return level_; }
+    Placement placement() const { return placement_; }
+    /// The root's axis: normalize(0.25, 1, -0.5) for 2005, +Z for SPD.
+    glm::dvec3 root_axis() const;
     std::uint64_t sphere_count() const { return depths_[0].subtree_size; }
     const FlakeDepth& depth(int d) const { return depths_[static_cast<std::size_t>(d)]; }
 
   private:
     int level_;
+    Placement placement_;
     std::array<FlakeDepth, kMaxProceduralLevel> depths_{};
 };
 
@@ -78,9 +87,10 @@ struct ChildPlacement {
     glm::dvec3 center;
     glm::dvec3 axis;
 };
-/// The 9 children of a node (6 on the lower ring, then 3 on the upper), in array order.
-std::array<ChildPlacement, 9> place_children(const glm::dvec3& center, const glm::dvec3& axis,
-                                             double radius, double child_radius);
+/// The 9 children of a node, in array order, `distance` from it (for 2005: 6 on the lower
+/// ring, then 3 on the upper; for SPD: its 9 directions in order).
+std::array<ChildPlacement, 9> place_children(Placement rule, const glm::dvec3& center,
+                                             const glm::dvec3& axis, double distance);
 }  // namespace detail
 
 /// The root's axis, normalize(0.25, 1, -0.5).
@@ -113,7 +123,7 @@ struct FlakeWalker {
         if (here.height == 1) return;
 
         const FlakeDepth& below = layout.depth(depth + 1);
-        const auto children = place_children(center, axis, here.radius, below.radius);
+        const auto children = place_children(layout.placement(), center, axis, below.distance);
         if (below.subtree_size < kParallelSubtree) {
             for (int i = 0; i < 9; ++i) emit_child(children, index, depth, breadth_index, i);
             return;
@@ -137,7 +147,7 @@ struct FlakeWalker {
 template <typename Sink>
 void generate_flake(const FlakeLayout& layout, Sink&& sink) {
     detail::FlakeWalker<std::remove_reference_t<Sink>> walker{layout, sink};
-    walker.emit(glm::dvec3(0.0), flake_root_axis(), 0, 0, 0);
+    walker.emit(glm::dvec3(0.0), layout.root_axis(), 0, 0, 0);
 }
 
 }  // namespace sphereflake

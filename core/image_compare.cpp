@@ -58,17 +58,17 @@ void quantise(OIIO::ImageBuf& buffer, int levels) {
     buffer.set_pixels(roi, OIIO::TypeDesc::FLOAT, values.data());
 }
 
-/// The picture's 8-bit values as floats of full scale 1, one channel named Y; a mean that
-/// is not finite stays NaN, so that the comparison sees it.
+/// The picture's 8-bit values as floats of full scale 1, one channel named Y (or R, G, B);
+/// a mean that is not finite stays NaN, so that the comparison sees it.
 OIIO::ImageBuf as_buffer(const Image& image) {
-    OIIO::ImageSpec spec(image.width, image.height, 1, OIIO::TypeDesc::FLOAT);
-    spec.channelnames = {"Y"};
+    OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT);
+    if (image.channels == 1) spec.channelnames = {"Y"};
     OIIO::ImageBuf buffer(spec);
     const std::vector<std::uint8_t> levels = image.pixels_8bit();
     std::vector<float> values(levels.begin(), levels.end());
     for (std::size_t i = 0; i < values.size(); ++i)
         values[i] = std::isfinite(image.mean[i]) ? values[i] / 255.0f : NAN;
-    buffer.set_pixels(OIIO::ROI(0, image.width, 0, image.height, 0, 1, 0, 1),
+    buffer.set_pixels(OIIO::ROI(0, image.width, 0, image.height, 0, 1, 0, image.channels),
                       OIIO::TypeDesc::FLOAT, values.data());
     return buffer;
 }

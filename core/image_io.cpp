@@ -39,7 +39,8 @@ void write_pixels(const Image& image, const std::string& target, const std::stri
     };
     const std::string ext = lowercase_extension(target);
     const bool is_float = ext == ".exr";
-    const int channels = ext == ".ppm" ? 3 : 1;
+    // PPM has no grey form here: a grey picture is written as three equal channels.
+    const int channels = ext == ".ppm" ? 3 : image.channels;
 
     // The writer is chosen by the target's name; it writes to the temporary one.
     std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(target);
@@ -54,7 +55,7 @@ void write_pixels(const Image& image, const std::string& target, const std::stri
         ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels_float().data());
     } else {
         std::vector<std::uint8_t> grey = image.pixels_8bit();
-        if (channels == 3) {
+        if (channels == 3 && image.channels == 1) {
             std::vector<std::uint8_t> rgb(grey.size() * 3);
             for (std::size_t i = 0; i < grey.size(); ++i)
                 rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = grey[i];

@@ -3,6 +3,7 @@
 // one batch of shadow rays. Every pixel depends only on its own rays, so the picture is
 // bit-identical whatever the thread count or the order the tiles run in.
 
+#include <array>
 #include <cstdint>
 #include <functional>
 
@@ -12,12 +13,42 @@
 
 namespace sphereflake {
 
+/// Rays by kind as SPD's table counts them (docs/scene.md, "Ray counts"), per depth: the
+/// eye rays are depth 1, a reflection of a depth-d hit is depth d + 1, and a shadow ray is
+/// counted at the depth of the hit it leaves (generated, blocked or not).
+struct RayCounts {
+    static constexpr int kMaxDepth = 8;
+    std::array<std::uint64_t, kMaxDepth + 1> traced{};  ///< rays traced at depth d
+    std::array<std::uint64_t, kMaxDepth + 1> hits{};    ///< of them, meeting a surface
+    std::array<std::uint64_t, kMaxDepth + 1> shadow{};  ///< shadow rays from depth-d hits
+
+    std::uint64_t eye() const { return traced[1]; }
+    std::uint64_t eye_hits() const { return hits[1]; }
+    std::uint64_t reflected() const {
+        std::uint64_t n = 0;
+        for (std::size_t d = 2; d < traced.size(); ++d) n += traced[d];
+        return n;
+    }
+    std::uint64_t shadow_total() const {
+        std::uint64_t n = 0;
+        for (const std::uint64_t s : shadow) n += s;
+        return n;
+    }
+    RayCounts& operator+=(const RayCounts& o) {
+        for (std::size_t d = 0; d < traced.size(); ++d)
+            traced[d] += o.traced[d], hits[d] += o.hits[d], shadow[d] += o.shadow[d];
+        return *this;
+    }
+};
+
 struct RenderStats {
     double render_seconds = 0;
     std::uint64_t primary_rays = 0;
     std::uint64_t shadow_rays = 0;
+    std::uint64_t reflected_rays = 0;
+    RayCounts counts;  ///< by depth (the 2005 tracer fills depth 1 only)
 
-    std::uint64_t rays() const { return primary_rays + shadow_rays; }
+    std::uint64_t rays() const { return primary_rays + shadow_rays + reflected_rays; }
     double mrays_per_second() const {
         return render_seconds > 0 ? static_cast<double>(rays()) / render_seconds / 1e6 : 0;
     }

@@ -25,6 +25,9 @@ add_executable(sphereflake_test
     float_separation_test.cpp
     family_generator_test.cpp
     generator_test.cpp
+    spd_placement_test.cpp
+    export_test.cpp
+    balls_scene_test.cpp
     heatmap_cli_test.cpp
     image_io_test.cpp
     large_array_test.cpp

@@ -103,7 +103,7 @@ TEST(Bvh, CountsShrinkWithWidth) {
 TEST(Bvh, AxisParallelRaysInBoxFacePlanesMatchTheOracle) {
     const int level = 4;
     const auto oracle = test::build_backend("bruteforce", level);
-    const bvh::BuiltFlake flake = bvh::build_flake_bvh(level, BvhBuildSettings{});
+    const bvh::BuiltFlake flake = bvh::build_flake_bvh(FlakeLayout(level), BvhBuildSettings{});
     std::vector<Ray> rays;
     for (const bvh::LeafSphere& s : flake.by_id) {
         const BuildBox box = bvh::conservative_box(s, flake.radius);

@@ -64,6 +64,12 @@ const BadInput kBadInputs[] = {
     {{"-o", "out"}, ".png"},
     {{"--stats", "no/such/dir/s.json"}, "--stats"},
     {{"--frobnicate"}, "--frobnicate"},
+    {{"--scene", "spd"}, "2005, balls"},  // lists the scenes
+    {{"--scene", ""}, "--scene"},
+    {{"--scene", "balls", "--spp", "4"}, "--spp"},
+    {{"--scene", "balls", "--count"}, "--count"},
+    {{"--scene", "balls", "--heatmap", "nodes"}, "--heatmap"},
+    {{"--scene", "balls", "--level", "6", "--backend", "bruteforce"}, "--level"},
 };
 
 TEST_F(CliTest, EveryBadInputIsOneLineExitTwoAndWritesNothing) {

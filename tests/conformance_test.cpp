@@ -44,25 +44,28 @@ struct ConformanceCase {
     std::string key;
     int level;
     std::vector<std::string> specs;
+    Placement placement = Placement::k2005;
 };
 
 void PrintTo(const ConformanceCase& c, std::ostream* os) {
-    *os << c.key << ", level " << c.level << ", " << c.specs.size() << " specs";
+    *os << c.key << ", level " << c.level << ", " << to_string(c.placement) << ", "
+        << c.specs.size() << " specs";
 }
 
 class ConformanceTest : public testing::TestWithParam<ConformanceCase> {};
 
 TEST_P(ConformanceTest, MatchesOracleOnRandomRays) {
-    const auto& [key, level, specs] = GetParam();
+    const auto& [key, level, specs, placement] = GetParam();
     const BackendInfo* info = find_backend(key);
-    const auto oracle = test::build_backend(info->oracle, level);
+    const auto oracle = test::build_backend(info->oracle, level, placement);
     std::vector<std::unique_ptr<Backend>> backends;
-    for (const std::string& spec : specs) backends.push_back(test::build_backend(spec, level));
+    for (const std::string& spec : specs)
+        backends.push_back(test::build_backend(spec, level, placement));
 
     for (const test::RayOrigins origins : kAllOrigins) {
         const std::uint64_t seed = kSeed + 1000 * level + static_cast<int>(origins);
-        const std::vector<Ray> rays =
-            test::random_rays(origins, kRaysPerLevel / std::size(kAllOrigins), seed, level);
+        const std::vector<Ray> rays = test::random_rays(
+            origins, kRaysPerLevel / std::size(kAllOrigins), seed, level, placement);
         // The oracle is what takes the time: its answers once for every spec.
         std::vector<Hit> want(rays.size());
         std::vector<std::uint8_t> want_any(rays.size());
@@ -93,13 +96,13 @@ TEST_P(ConformanceTest, MatchesOracleOnRandomRays) {
                                   got_any[i] == want_any[i];
                 if (same) continue;
                 ++failures;
-                ADD_FAILURE() << specs[s] << " level " << level << ", "
-                              << test::to_string(origins) << " rays, seed " << seed << ", ray "
-                              << i << ": " << describe(rays[i]) << "\n  closest: got sphere "
-                              << got[i].sphere << " t " << got[i].t << ", oracle "
-                              << info->oracle << " sphere " << want[i].sphere << " t "
-                              << want[i].t << "\n  any hit: got " << int(got_any[i])
-                              << ", oracle " << int(want_any[i]);
+                ADD_FAILURE() << specs[s] << " level " << level << " " << to_string(placement)
+                              << ", " << test::to_string(origins) << " rays, seed " << seed
+                              << ", ray " << i << ": " << describe(rays[i])
+                              << "\n  closest: got sphere " << got[i].sphere << " t "
+                              << got[i].t << ", oracle " << info->oracle << " sphere "
+                              << want[i].sphere << " t " << want[i].t << "\n  any hit: got "
+                              << int(got_any[i]) << ", oracle " << int(want_any[i]);
             }
         }
     }
@@ -111,6 +114,7 @@ struct ExtraSpec {
     int level;
     const char* spec;
 };
+constexpr int kSpdLevels[] = {1, 3, 5};
 constexpr ExtraSpec kExtraSpecs[] = {
     // Embree's other query paths hand the callbacks packets and streams.
     {"embree-user", 4, "embree-user:path=1"},
@@ -123,8 +127,9 @@ constexpr ExtraSpec kExtraSpecs[] = {
     {"bvh8", 5, "bvh8:leaf=16,cost=4"},
 };
 
-// Every backend with an oracle at levels 1-5, with every variant the registry lists for it
-// (each ISA this machine runs, each walk; the key alone covers the widest ISA and walk=auto).
+// Every backend with an oracle at levels 1-5 of the 2005 flake, with every variant the
+// registry lists for it (each ISA this machine runs, each walk; the key alone covers the
+// widest ISA and walk=auto); and the same variants on SPD's flake at levels 1, 3 and 5.
 std::vector<ConformanceCase> conformance_cases() {
     std::vector<ConformanceCase> cases;
     for (const BackendInfo& info : backend_registry()) {
@@ -137,6 +142,11 @@ std::vector<ConformanceCase> conformance_cases() {
                     c.specs.push_back(extra.spec);
             cases.push_back(std::move(c));
         }
+        for (int level : kSpdLevels) {
+            ConformanceCase c{info.key, level, {info.key}, Placement::kSpd};
+            for (const std::string& spec : variant_specs(info)) c.specs.push_back(spec);
+            cases.push_back(std::move(c));
+        }
     }
     return cases;
 }
@@ -144,7 +154,8 @@ std::vector<ConformanceCase> conformance_cases() {
 INSTANTIATE_TEST_SUITE_P(Registry, ConformanceTest, testing::ValuesIn(conformance_cases()),
                          [](const auto& info) {
                              std::string name =
-                                 info.param.key + "_level" + std::to_string(info.param.level);
+                                 info.param.key + "_level" + std::to_string(info.param.level) +
+                                 (info.param.placement == Placement::kSpd ? "_spd" : "");
                              for (char& c : name)
                                  if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                              return name;
@@ -157,7 +168,8 @@ TEST(Conformance, EveryVariantAndExtraSpecIsChecked) {
     for (const ConformanceCase& c : conformance_cases()) pairs += c.specs.size();
     std::size_t variants = 0;
     for (const BackendInfo& info : backend_registry())
-        if (!info.oracle.empty()) variants += 5 * (1 + variant_specs(info).size());
+        if (!info.oracle.empty())
+            variants += (5 + std::size(kSpdLevels)) * (1 + variant_specs(info).size());
     EXPECT_EQ(pairs, variants + std::size(kExtraSpecs));
 }
 

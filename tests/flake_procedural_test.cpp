@@ -110,8 +110,8 @@ TEST(FlakeProcedural, NamesAndIgnoresSpheresBeyond32BitsAtLevel12) {
     glm::dvec3 center(0.0), axis = flake_root_axis();
     SphereId id = 0;
     for (int d = 1; d < kLevel; ++d) {
-        const auto children = detail::place_children(center, axis, layout.depth(d - 1).radius,
-                                                     layout.depth(d).radius);
+        const auto children =
+            detail::place_children(Placement::k2005, center, axis, layout.depth(d).distance);
         center = children[8].center, axis = children[8].axis;
         id += 1 + 8 * layout.depth(d).subtree_size;  // the pre-order offset of child 8
     }

@@ -63,11 +63,13 @@ Separation measure(int depth, int samples, std::uint64_t seed) {
     for (int k = 0; k < samples; ++k) {
         glm::dvec3 center(0.0), axis = flake_root_axis();
         for (int d = 1; d < depth; ++d) {
-            const auto step = detail::place_children(center, axis, r[d - 1], r[d]);
+            const auto step =
+                detail::place_children(Placement::k2005, center, axis, r[d - 1] + r[d]);
             const auto& child = step[random.below(9)];
             center = child.center, axis = child.axis;
         }
-        const auto children = detail::place_children(center, axis, r[depth - 1], r[depth]);
+        const auto children =
+            detail::place_children(Placement::k2005, center, axis, r[depth - 1] + r[depth]);
         glm::dvec3 f[10];
         f[9] = glm::dvec3(stored_center(center));
         bool detached = false;

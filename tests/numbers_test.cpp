@@ -182,7 +182,7 @@ TEST_F(NumericOptions, ALeadingZeroIsDecimalAndTheCheckedValueIsTheUsedOne) {
     // --level 010 is ten, not octal eight.
     run = test::run_cli(dir_, {"info", "--level", "010"});
     EXPECT_EQ(run.exit_code, 0) << run.err;
-    EXPECT_EQ(run.out.rfind("level 10:", 0), 0u) << run.out;
+    EXPECT_EQ(run.out.rfind("scene 2005, level 10:", 0), 0u) << run.out;
     // 016 percent is sixteen percent.
     run = test::run_cli(dir_, {"diff", "a.png", "a.png", "--fail-percent", "016"});
     EXPECT_EQ(run.exit_code, 0) << run.err;

@@ -83,12 +83,13 @@ const char* to_string(RayOrigins origins) {
 }
 
 std::vector<Ray> random_rays(RayOrigins origins, std::size_t count, std::uint64_t seed,
-                             int level) {
+                             int level, Placement placement) {
     SeededRandom random(seed);
     std::vector<FlakeNode> spheres;
     if (origins == RayOrigins::kSurface || origins == RayOrigins::kGrazing) {
         spheres.resize(flake_sphere_count(level));
-        generate_flake(FlakeLayout(level), [&](const FlakeNode& n) { spheres[n.index] = n; });
+        generate_flake(FlakeLayout(level, placement),
+                       [&](const FlakeNode& n) { spheres[n.index] = n; });
     }
     std::vector<Ray> rays(count);
     Bundle bundle;
@@ -129,6 +130,14 @@ std::vector<Ray> random_rays(RayOrigins origins, std::size_t count, std::uint64_
                 ray.tnear += 1e5;
                 ray.tfar += 3e5;
             }
+        }
+        // SPD's flake is half the 2005 one (root radius 0.5): the rays about its ball are
+        // the same rays made half as large, so they meet it as often.
+        if (placement == Placement::kSpd && origins != RayOrigins::kSurface &&
+            origins != RayOrigins::kGrazing) {
+            ray.origin *= 0.5;
+            ray.tnear *= 0.5;
+            ray.tfar *= 0.5;
         }
     }
     return rays;

@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "core/placement.h"
 #include "core/ray.h"
 
 namespace sphereflake::test {
@@ -28,8 +29,8 @@ enum class RayOrigins {
 const char* to_string(RayOrigins origins);
 
 /// `count` rays of one kind; some carry a random segment (tnear, tfar) instead of (0, inf).
-/// `kSurface` needs the level to pick spheres from.
+/// `kSurface` and `kGrazing` need the level and placement to pick spheres from.
 std::vector<Ray> random_rays(RayOrigins origins, std::size_t count, std::uint64_t seed,
-                             int level);
+                             int level, Placement placement = Placement::k2005);
 
 }  // namespace sphereflake::test

@@ -17,9 +17,9 @@ std::string reference_dir() {
     return SPHEREFLAKE_REFERENCE_DIR;
 }
 
-std::unique_ptr<Backend> build_backend(const std::string& key, int level) {
+std::unique_ptr<Backend> build_backend(const std::string& key, int level, Placement placement) {
     std::unique_ptr<Backend> backend = create_backend(key);
-    backend->build(level);
+    backend->build(level, placement);
     return backend;
 }
 

@@ -14,8 +14,9 @@ namespace sphereflake::test {
 /// tests/data (the 2005 program's output), or $SPHEREFLAKE_REFERENCE_DIR when set.
 std::string reference_dir();
 
-/// A backend from the registry, built at `level`.
-std::unique_ptr<Backend> build_backend(const std::string& key, int level);
+/// A backend from the registry, built at `level` with `placement`.
+std::unique_ptr<Backend> build_backend(const std::string& key, int level,
+                                       Placement placement = Placement::k2005);
 
 /// The specs forcing each compiled variant of the registry entry `key` (every ISA this CPU
 /// runs, each walk where the layout has walks: variant_specs() in backends/registry.h).

@@ -23,11 +23,11 @@ ShadowRule BruteForce<A>::shadow_rule() const {
 }
 
 template <Arithmetic A>
-BuildStats BruteForce<A>::build_structure(int level) {
+BuildStats BruteForce<A>::build_structure(const FlakeLayout& layout) {
+    const int level = layout.level();
     if (level > kBruteForceMaxLevel)
         throw std::invalid_argument("bruteforce takes levels 1 to " +
                                     std::to_string(kBruteForceMaxLevel));
-    const FlakeLayout layout(level);
     const std::uint64_t count = layout.sphere_count();
     centers_.resize(count);
     radii_.resize(count);

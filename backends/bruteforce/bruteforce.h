@@ -31,7 +31,7 @@ class BruteForce final : public Backend {
     using Vec = std::conditional_t<A == Arithmetic::kRobustFloat, glm::vec3, glm::dvec3>;
     using Real = std::conditional_t<A == Arithmetic::kRobustFloat, float, double>;
 
-    BuildStats build_structure(int level) override;
+    BuildStats build_structure(const FlakeLayout& layout) override;
     template <bool AnyHit>
     std::uint32_t closest_sphere(const Ray& ray, Hit* hit) const;
 

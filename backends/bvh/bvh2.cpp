@@ -72,8 +72,9 @@ std::uint64_t Bvh2::estimate_bytes(int level) {
     return flake_sphere_count(level) * 96 + 64 * 1024;
 }
 
-BuildStats Bvh2::build_structure(int level) {
-    BuiltFlake flake = build_flake_bvh(level, build_settings());
+BuildStats Bvh2::build_structure(const FlakeLayout& layout) {
+    const int level = layout.level();
+    BuiltFlake flake = build_flake_bvh(layout, build_settings());
     const BuildNode& root = flake.tree->root();
     TreeShape shape;
     measure(root, 0, shape);

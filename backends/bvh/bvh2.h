@@ -20,7 +20,7 @@ class Bvh2 final : public BvhBackend<Bvh2Tree> {
     static std::uint64_t estimate_bytes(int level);
 
   private:
-    BuildStats build_structure(int level) override;
+    BuildStats build_structure(const FlakeLayout& layout) override;
 
     Bvh2Node root_{};              ///< the whole tree's box
     std::vector<Bvh2Pair> pairs_;  ///< children pairs, in depth-first order

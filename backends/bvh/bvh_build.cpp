@@ -23,11 +23,11 @@ BuildBox conservative_box(const LeafSphere& sphere, const Radii& radius) {
             {up(c.x + pad), up(c.y + pad), up(c.z + pad)}};
 }
 
-BuiltFlake build_flake_bvh(int level, const BvhBuildSettings& settings) {
+BuiltFlake build_flake_bvh(const FlakeLayout& layout, const BvhBuildSettings& settings) {
+    const int level = layout.level();
     if (level > kMaxBvhLevel)
         throw std::invalid_argument("the bvh backends take levels 1 to " +
                                     std::to_string(kMaxBvhLevel));
-    const FlakeLayout layout(level);
     BuiltFlake out;
     for (int d = 0; d < level; ++d)
         out.radius[static_cast<std::size_t>(d)] = static_cast<float>(layout.depth(d).radius);

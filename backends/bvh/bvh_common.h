@@ -37,7 +37,7 @@ struct BuiltFlake {
 
 /// Generates the flake of `level` levels and builds the tree (throws std::invalid_argument
 /// above kMaxBvhLevel).
-BuiltFlake build_flake_bvh(int level, const BvhBuildSettings& settings);
+BuiltFlake build_flake_bvh(const FlakeLayout& layout, const BvhBuildSettings& settings);
 
 /// The float box of a sphere, grown so that no rounding of the float walk can lose a hit
 /// the shared sphere test finds (the reasoning is in bvh_build.cpp).

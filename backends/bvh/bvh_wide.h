@@ -21,7 +21,7 @@ class WideBvh final : public BvhBackend<WideTree<N>> {
     static std::uint64_t estimate_bytes(int level);
 
   private:
-    BuildStats build_structure(int level) override;
+    BuildStats build_structure(const FlakeLayout& layout) override;
 
     std::vector<WideNode<N>> nodes_;  ///< depth-first; the root is node 0
 };

@@ -41,15 +41,13 @@ struct FamilyWalker {
 
     const FlakeLayout& layout;
     Sink& sink;
-    sphereflake::detail::RingTables ring = sphereflake::detail::ring_tables();
-    /// distance[d]: parent radius + own radius of depth d, added as the generator adds them.
-    std::array<double, kMaxFlakeLevel> distance{};
-
+    sphereflake::detail::PlacementTables tables =
+        sphereflake::detail::placement_tables(layout.placement());
     void visit(const glm::dvec3& center, const glm::dvec3& axis,
                const FamilyPlace& here) const {
         PlacedFamily placed;
         const int depth = here.parent_depth + 1;  // the children's
-        place_family(ring, center, axis, distance[static_cast<std::size_t>(depth)], placed,
+        place_family(tables, center, axis, layout.depth(depth).distance, placed,
                      [](int, Doubles, Doubles, Doubles) {});
         sink(here, static_cast<const PlacedFamily&>(placed));
         const FlakeDepth& children = layout.depth(depth);
@@ -75,10 +73,7 @@ template <typename Sink>
 void generate_families(const FlakeLayout& layout, Sink&& sink) {
     if (layout.level() < 2) return;
     detail::FamilyWalker<std::remove_reference_t<Sink>> walker{layout, sink};
-    for (int d = 1; d < layout.level(); ++d)
-        walker.distance[static_cast<std::size_t>(d)] =
-            layout.depth(d - 1).radius + layout.depth(d).radius;
-    walker.visit(glm::dvec3(0.0), flake_root_axis(), FamilyPlace{0, 0, 0});
+    walker.visit(glm::dvec3(0.0), layout.root_axis(), FamilyPlace{0, 0, 0});
 }
 
 }  // namespace sphereflake::SPHEREFLAKE_ISA_NS

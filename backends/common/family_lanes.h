@@ -11,7 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "backends/common/double_lanes.h"
-#include "core/flake_ring.h"
+#include "core/placement_tables.h"
 #include "core/ray.h"
 
 namespace sphereflake::SPHEREFLAKE_ISA_NS {
@@ -27,14 +27,14 @@ struct PlacedFamily {
     SphereId first_id;           ///< child 0's pre-order id; child j's is first + j * step
 };
 
-/// Places the children of the node at `center` with `axis`, `distance` from it, into
-/// `placed` (all but first_id), and hands each register of children 0-7 to
-/// on_chunk(c, cx, cy, cz) while it is still in registers.
+/// Places the children of the node at `center` with `axis`, `distance` from it, by the 2005
+/// rule's rings, into `placed` (all but first_id), and hands each register of children 0-7
+/// to on_chunk(c, cx, cy, cz) while it is still in registers.
 template <typename OnChunk>
-[[gnu::always_inline]] inline void place_family(const detail::RingTables& ring,
-                                                const glm::dvec3& center,
-                                                const glm::dvec3& axis, double distance,
-                                                PlacedFamily& placed, OnChunk&& on_chunk) {
+[[gnu::always_inline]] inline void place_ring_family(const detail::RingTables& ring,
+                                                     const glm::dvec3& center,
+                                                     const glm::dvec3& axis, double distance,
+                                                     PlacedFamily& placed, OnChunk&& on_chunk) {
     const detail::RingFrame frame = detail::ring_frame(axis);
     for (int c = 0; c < kDoubleChunks; ++c) {
         Doubles x, y, z;
@@ -56,6 +56,40 @@ template <typename OnChunk>
     placed.cx[8] = detail::child_center_lanes(center.x, x, distance);
     placed.cy[8] = detail::child_center_lanes(center.y, y, distance);
     placed.cz[8] = detail::child_center_lanes(center.z, z, distance);
+}
+
+/// place_ring_family() by SPD's rule: its 9 directions turned by the node's frame.
+template <typename OnChunk>
+[[gnu::always_inline]] inline void place_spd_family(const detail::SpdDirections& o,
+                                                    const glm::dvec3& center,
+                                                    const glm::dvec3& axis, double distance,
+                                                    PlacedFamily& placed, OnChunk&& on_chunk) {
+    const detail::SpdFrame frame = detail::spd_frame(axis);
+    for (int c = 0; c < kDoubleChunks; ++c) {
+        Doubles cx, cy, cz, ax, ay, az;
+        detail::spd_child_lanes(frame, chunk<Doubles>(o.x, c), chunk<Doubles>(o.y, c),
+                                chunk<Doubles>(o.z, c), center, distance, cx, cy, cz, ax, ay,
+                                az);
+        put_chunk(placed.cx, c, cx), put_chunk(placed.cy, c, cy), put_chunk(placed.cz, c, cz);
+        put_chunk(placed.ax, c, ax), put_chunk(placed.ay, c, ay), put_chunk(placed.az, c, az);
+        on_chunk(c, cx, cy, cz);
+    }
+    detail::spd_child_lanes(frame, o.x[8], o.y[8], o.z[8], center, distance, placed.cx[8],
+                            placed.cy[8], placed.cz[8], placed.ax[8], placed.ay[8],
+                            placed.az[8]);
+}
+
+/// The children of one node by the tables' rule (a branch per family: every node of a
+/// flake takes the same way).
+template <typename OnChunk>
+[[gnu::always_inline]] inline void place_family(const detail::PlacementTables& tables,
+                                                const glm::dvec3& center,
+                                                const glm::dvec3& axis, double distance,
+                                                PlacedFamily& placed, OnChunk&& on_chunk) {
+    if (tables.rule == Placement::kSpd)
+        place_spd_family(tables.spd, center, axis, distance, placed, on_chunk);
+    else
+        place_ring_family(tables.ring, center, axis, distance, placed, on_chunk);
 }
 
 }  // namespace sphereflake::SPHEREFLAKE_ISA_NS

@@ -51,7 +51,7 @@ class EmbreeBackend final : public Backend {
     void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const override;
 
   private:
-    BuildStats build_structure(int level) override;
+    BuildStats build_structure(const FlakeLayout& layout) override;
 
     EmbreeOptions options_;
     std::vector<glm::vec4> spheres_;  ///< centre and radius, the floats skiparray stores

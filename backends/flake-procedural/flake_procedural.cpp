@@ -10,23 +10,22 @@ std::uint64_t FlakeProcedural::estimate_bytes(int /*level*/) {
     return sizeof(procedural::ProceduralScene);
 }
 
-BuildStats FlakeProcedural::build_structure(int level) {
+BuildStats FlakeProcedural::build_structure(const FlakeLayout& layout) {
+    const int level = layout.level();
     if (level < 1 || level > kMaxProceduralLevel)
         throw std::invalid_argument("flake-procedural takes levels 1 to " +
                                     std::to_string(kMaxProceduralLevel));
-    const FlakeLayout layout(level);
     procedural::ProceduralScene& s = scene_;
     s.level = level;
-    s.root_axis = flake_root_axis();
-    s.ring = detail::ring_tables();
+    s.root_axis = layout.root_axis();
+    s.placement = detail::placement_tables(layout.placement());
     for (int d = 0; d < level; ++d) {
         const FlakeDepth& depth = layout.depth(d);
         // The same float radius and padded bound as skiparray's and flake-wide's tables.
         const float bound = depth.height > 1 ? padded_float_bound(subtree_extent(depth)) : 0.0f;
         const auto radius = static_cast<float>(depth.radius);
-        const double parent_radius = d > 0 ? layout.depth(d - 1).radius : 0.0;
         s.depths[static_cast<std::size_t>(d)] =
-            procedural::ProceduralDepth{.distance = parent_radius + depth.radius,
+            procedural::ProceduralDepth{.distance = depth.distance,
                                         .radius = radius,
                                         .radius_sq = radius * radius,
                                         .bound_sq = bound * bound,

@@ -22,11 +22,11 @@ class FlakeProcedural final : public LayoutBackend<procedural::ProceduralKernels
     /// comma separated.
     FlakeProcedural(std::string_view key, std::string_view options)
         : LayoutBackend(key, options, procedural::procedural_kernels) {}
-    /// The scene's tables: the same 1,216 bytes at every level (no sphere).
+    /// The scene's tables: the same 1,664 bytes at every level (no sphere).
     static std::uint64_t estimate_bytes(int level);
 
   private:
-    BuildStats build_structure(int level) override;
+    BuildStats build_structure(const FlakeLayout& layout) override;
 };
 
 }  // namespace sphereflake

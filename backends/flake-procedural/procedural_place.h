@@ -48,7 +48,7 @@ inline Floats<kWidth> join_halves(HalfFloats lo, HalfFloats hi) {
                                                         PlacedFamily& placed,
                                                         FloatFamily& rounded) {
     HalfFloats fx[2 * kFloatChunks] = {}, fy[2 * kFloatChunks] = {}, fz[2 * kFloatChunks] = {};
-    place_family(s.ring, center, axis, distance, placed,
+    place_family(s.placement, center, axis, distance, placed,
                  [&](int c, Doubles cx, Doubles cy, Doubles cz) {
                      fx[c] = __builtin_convertvector(cx, HalfFloats);
                      fy[c] = __builtin_convertvector(cy, HalfFloats);

@@ -2,7 +2,7 @@
 // The procedural flake's data, shared by the backend (which fills it) and the walks compiled
 // once per ISA (which only read it). No sphere is stored: a walk places each family it
 // visits from its parent's double centre and axis with the generator's own arithmetic
-// (core/flake_ring.h), so these 1,216 bytes (static_assert below) are the whole scene.
+// (core/flake_ring.h), so these 1,664 bytes (static_assert below) are the whole scene.
 
 #include <array>
 #include <cstdint>
@@ -15,14 +15,14 @@
 
 #include "core/backend.h"
 #include "core/flake.h"
-#include "core/flake_ring.h"
+#include "core/placement_tables.h"
 
 namespace sphereflake::procedural {
 
 /// What every sphere of one depth shares (row d: the spheres at depth d).
 struct ProceduralDepth {
-    double distance;   ///< parent radius + own radius in double, as the generator adds them:
-                       ///< how far from its parent's centre a sphere of this depth sits
+    double distance;   ///< how far from its parent's centre a sphere of this depth sits, as
+                       ///< the generator has it (FlakeDepth::distance)
     float radius;      ///< sphere radius, rounded to nearest (as the stored layouts have it)
     float radius_sq;   ///< radius * radius, as the sphere test computes it
     float bound_sq;    ///< squared padded subtree bound (core/flake_bounds.h); 0 for leaves
@@ -34,12 +34,12 @@ static_assert(sizeof(ProceduralDepth) == 48);
 
 struct ProceduralScene {
     int level = 0;
-    glm::dvec3 root_axis{0.0};  ///< flake_root_axis(); the root's centre is the origin
+    glm::dvec3 root_axis{0.0};  ///< FlakeLayout::root_axis(); the root's centre is the origin
     std::array<ProceduralDepth, kMaxProceduralLevel> depths{};
-    detail::RingTables ring;  ///< the generator's ring tables, aligned for the lane loads
+    detail::PlacementTables placement;  ///< the generator's rule and tables, for lane loads
     WalkRule rule = WalkRule::kAuto;
 };
-static_assert(sizeof(ProceduralScene) == 1216);
+static_assert(sizeof(ProceduralScene) == 1664);
 
 /// The walks of one ISA variant (no build: the tables are filled on the host side).
 using ProceduralKernels = LayoutKernels<ProceduralScene>;

@@ -15,8 +15,8 @@ std::uint64_t FlakeWide::estimate_bytes(int level) {
     return family_count(level) * sizeof(wide::Family);
 }
 
-BuildStats FlakeWide::build_structure(int level) {
-    const FlakeLayout layout(level);
+BuildStats FlakeWide::build_structure(const FlakeLayout& layout) {
+    const int level = layout.level();
     wide::WideScene& s = scene_;
     s.level = level;
     for (int d = 0; d < level; ++d) {

@@ -22,7 +22,7 @@ class FlakeWide final : public LayoutBackend<wide::WideKernels> {
     static std::uint64_t estimate_bytes(int level);
 
   private:
-    BuildStats build_structure(int level) override;
+    BuildStats build_structure(const FlakeLayout& layout) override;
 
     LargeArray<wide::Family> families_;
 };

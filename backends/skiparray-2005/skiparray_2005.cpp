@@ -9,8 +9,8 @@ std::uint64_t SkipArray2005::estimate_bytes(int level) {
     return flake_sphere_count(level) * sizeof(SkipNode2005);
 }
 
-BuildStats SkipArray2005::build_structure(int level) {
-    const FlakeLayout layout(level);
+BuildStats SkipArray2005::build_structure(const FlakeLayout& layout) {
+    const int level = layout.level();
     count_ = layout.sphere_count();
     // Raw storage, as in 2005: every slot is written exactly once by the generator.
     nodes_.reset(new SkipNode2005[count_]);

@@ -34,7 +34,7 @@ class SkipArray2005 final : public Backend {
                                                    bool any_hit) const override;
 
   private:
-    BuildStats build_structure(int level) override;
+    BuildStats build_structure(const FlakeLayout& layout) override;
     template <bool AnyHit, bool Count = false>
     std::uint32_t walk(const Ray& ray, double& closest,
                        TraversalCounts* counts = nullptr) const;

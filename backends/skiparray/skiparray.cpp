@@ -8,8 +8,8 @@ std::uint64_t SkipArray::estimate_bytes(int level) {
     return flake_sphere_count(level) * sizeof(SkipNode);
 }
 
-BuildStats SkipArray::build_structure(int level) {
-    const FlakeLayout layout(level);
+BuildStats SkipArray::build_structure(const FlakeLayout& layout) {
+    const int level = layout.level();
     for (int d = 0; d < level; ++d) {
         const FlakeDepth& depth = layout.depth(d);
         const float bound = depth.height > 1 ? padded_float_bound(subtree_extent(depth)) : 0.0f;

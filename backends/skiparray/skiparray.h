@@ -20,7 +20,7 @@ class SkipArray final : public LayoutBackend<skip::SkipKernels> {
     static std::uint64_t estimate_bytes(int level);
 
   private:
-    BuildStats build_structure(int level) override;
+    BuildStats build_structure(const FlakeLayout& layout) override;
 
     LargeArray<SkipNode> nodes_;
 };

@@ -1,0 +1,213 @@
+#include "core/scene_renderer.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <vector>
+
+#include <tbb/blocked_range2d.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+
+#include "core/corner_camera.h"
+#include "core/surface_shading.h"
+
+namespace sphereflake {
+namespace {
+
+// 16 x 16 corners: a first batch of 256 eye rays, as the 2005 tracer's tiles hold 1,024
+// samples of 256 pixels.
+constexpr int kTileSize = 16;
+
+/// A ray still on its way, and what its answer is worth to the corner it started from.
+struct PathRay {
+    std::size_t corner;  ///< index into the corner grid
+    glm::dvec3 weight;   ///< the product of the ks of the mirrors it came off
+};
+
+/// Traces the corners of one tile, generation by generation: each generation's rays in one
+/// batch, then the shadow rays of all its hits in one batch, then the reflections of its
+/// sphere hits as the next generation. Every corner's colour is summed in a fixed order (its
+/// generations in turn, the lights in order), so it does not depend on the batches.
+struct CornerTracer {
+    const Backend* backend;
+    const Scene* scene;
+    const CornerCamera* camera;
+    int columns;          ///< corners per row: width + 1
+    glm::dvec3* colours;  ///< the corner grid
+    RayCounts counts;
+
+    std::vector<Ray> rays, next_rays, shadow;
+    std::vector<PathRay> paths, next_paths;
+    std::vector<Hit> hits;
+    std::vector<std::uint8_t> blocked;
+    std::vector<std::size_t> shadow_corner;
+    std::vector<glm::dvec3> shadow_light;  ///< what each shadow ray adds when not blocked
+    SecondaryRays* capture = nullptr;      ///< where this tile's secondary rays go, if kept
+    std::uint64_t hit_count = 0;           ///< hits of the generation being shaded
+
+    void trace(int row0, int row1, int col0, int col1) {
+        rays.clear(), paths.clear();
+        for (int i = row0; i < row1; ++i)
+            for (int j = col0; j < col1; ++j) {
+                const std::size_t corner = static_cast<std::size_t>(i) * columns + j;
+                colours[corner] = glm::dvec3(0.0);
+                rays.push_back(camera->corner_ray(i, j));
+                paths.push_back({corner, glm::dvec3(1.0)});
+            }
+        const ShadowRule rule = backend->shadow_rule();
+        for (int depth = 1; !rays.empty(); ++depth) {
+            const auto d = static_cast<std::size_t>(depth);
+            counts.traced[d] += rays.size();
+            hits.resize(rays.size());
+            backend->intersect(rays, hits);
+            next_rays.clear(), next_paths.clear(), shadow.clear();
+            shadow_corner.clear(), shadow_light.clear();
+            for (std::size_t k = 0; k < rays.size(); ++k)
+                shade(rays[k], hits[k], paths[k], depth, rule);
+            counts.hits[d] += hit_count;
+            hit_count = 0;
+            counts.shadow[d] += shadow.size();
+            if (capture) {
+                capture->shadow.insert(capture->shadow.end(), shadow.begin(), shadow.end());
+                capture->reflected.insert(capture->reflected.end(), next_rays.begin(),
+                                          next_rays.end());
+            }
+            blocked.resize(shadow.size());
+            backend->occluded(shadow, blocked);
+            for (std::size_t m = 0; m < shadow.size(); ++m)
+                if (!blocked[m] && !floor_blocks(shadow[m]))
+                    colours[shadow_corner[m]] += shadow_light[m];
+            std::swap(rays, next_rays), std::swap(paths, next_paths);
+        }
+    }
+
+  private:
+    bool floor_blocks(const Ray& r) const {
+        return scene->floor && floor_t(r, *scene->floor) < kInfinity;
+    }
+
+    /// The ambient term of a hit, its shadow rays and, off a mirror, its reflection.
+    void shade(const Ray& ray, const Hit& hit, const PathRay& path, int depth,
+               ShadowRule rule) {
+        const double t_floor = scene->floor ? floor_t(ray, *scene->floor) : kInfinity;
+        const bool on_floor = t_floor < hit.t;
+        if (!on_floor && !hit.hit()) {
+            colours[path.corner] += path.weight * scene->background;
+            return;
+        }
+        ++hit_count;
+        const Surface& s = on_floor ? scene->floor->surface : scene->sphere_surface;
+        const double t = on_floor ? t_floor : hit.t;
+        const glm::dvec3 n = on_floor ? glm::dvec3(0, 0, 1) : hit.normal;
+        const glm::dvec3 p = ray.origin + ray.direction * t;
+        const glm::dvec3 r = reflect(ray.direction, n);
+        const double intensity = scene->light_intensity;
+        colours[path.corner] += path.weight * (s.colour * (s.kd * intensity));
+        // Shadow rays leave a sphere as the backend's rule says, the floor from its point.
+        const Ray from = on_floor ? Ray{p, n, 0.0, kInfinity, kNoSphere}
+                                  : leaving_ray(p, n, hit.sphere, rule);
+        for (const glm::dvec3& light : scene->lights) {
+            const glm::dvec3 to = light - p;
+            const double distance = std::sqrt(dot(to, to));
+            const glm::dvec3 l = to * (1.0 / distance);
+            const double n_dot_l = dot(n, l);
+            if (!(n_dot_l > 0)) continue;
+            Ray sr = from;
+            sr.direction = l, sr.tfar = distance;
+            shadow.push_back(sr);
+            shadow_corner.push_back(path.corner);
+            shadow_light.push_back(path.weight * light_term(s, intensity, n_dot_l, dot(r, l)));
+        }
+        if (s.ks > 0 && depth < scene->max_depth) {
+            Ray reflected = leaving_ray(p, n, hit.sphere, rule);
+            reflected.direction = r;
+            next_rays.push_back(reflected);
+            next_paths.push_back({path.corner, path.weight * s.ks});
+        }
+    }
+
+    /// A ray leaving sphere `sphere` at p: the 2005 rule starts it 1e-12 out along the
+    /// normal and lets it meet the sphere; the other ignores the sphere.
+    static Ray leaving_ray(const glm::dvec3& p, const glm::dvec3& n, SphereId sphere,
+                           ShadowRule rule) {
+        if (rule == ShadowRule::kOffset2005) return Ray{p + n * 1e-12, n};
+        return Ray{p, n, 0.0, kInfinity, sphere};
+    }
+};
+
+RenderResult render_corners(const Backend& backend, const Scene& scene, const View& view,
+                            std::vector<SecondaryRays>* tiles = nullptr) {
+    RenderResult result{Image(view.width, view.height, 3), {}};
+    const CornerCamera camera(scene.view, view.width, view.height);
+    const int rows = view.height + 1, columns = view.width + 1;
+    std::vector<glm::dvec3> colours(static_cast<std::size_t>(rows) * columns);
+    tbb::enumerable_thread_specific<CornerTracer> tracers(
+        CornerTracer{&backend, &scene, &camera, columns, colours.data(), {}});
+
+    const auto start = std::chrono::steady_clock::now();
+    const int tile_rows = (rows + kTileSize - 1) / kTileSize,
+              tile_columns = (columns + kTileSize - 1) / kTileSize;
+    if (tiles) tiles->resize(static_cast<std::size_t>(tile_rows) * tile_columns);
+    tbb::parallel_for(
+        tbb::blocked_range2d<int>(0, tile_rows, 0, tile_columns),
+        [&](const tbb::blocked_range2d<int>& range) {
+            CornerTracer& tracer = tracers.local();
+            for (int ti = range.rows().begin(); ti < range.rows().end(); ++ti)
+                for (int tj = range.cols().begin(); tj < range.cols().end(); ++tj) {
+                    tracer.capture =
+                        tiles ? &(*tiles)[static_cast<std::size_t>(ti) * tile_columns + tj]
+                              : nullptr;
+                    const int r0 = ti * kTileSize, c0 = tj * kTileSize;
+                    tracer.trace(r0, std::min(rows, r0 + kTileSize), c0,
+                                 std::min(columns, c0 + kTileSize));
+                }
+        });
+    // Each pixel the mean of its four corners, in a fixed order.
+    tbb::parallel_for(0, view.height, [&](int i) {
+        const auto at = [&](int r, int c) {
+            return colours[static_cast<std::size_t>(r) * columns + c];
+        };
+        for (int j = 0; j < view.width; ++j) {
+            const glm::dvec3 c =
+                (((at(i, j) + at(i, j + 1)) + at(i + 1, j)) + at(i + 1, j + 1)) * 0.25;
+            double* px = &result.image.mean[(static_cast<std::size_t>(i) * view.width + j) * 3];
+            px[0] = c.x, px[1] = c.y, px[2] = c.z;
+        }
+    });
+    RenderStats& stats = result.stats;
+    stats.render_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (const CornerTracer& t : tracers) stats.counts += t.counts;
+    stats.primary_rays = stats.counts.eye();
+    stats.reflected_rays = stats.counts.reflected();
+    stats.shadow_rays = stats.counts.shadow_total();
+    return result;
+}
+
+}  // namespace
+
+SecondaryRays capture_secondary_rays(const Backend& backend, const Scene& scene,
+                                     const View& view) {
+    std::vector<SecondaryRays> tiles;
+    render_corners(backend, scene, view, &tiles);
+    SecondaryRays all;
+    for (const SecondaryRays& t : tiles) {
+        all.reflected.insert(all.reflected.end(), t.reflected.begin(), t.reflected.end());
+        all.shadow.insert(all.shadow.end(), t.shadow.begin(), t.shadow.end());
+    }
+    return all;
+}
+
+RenderResult render_scene(const Backend& backend, const Scene& scene, const View& view,
+                          const RenderProgress& progress) {
+    if (!scene.corner_rays) return render(backend, view, progress);
+    RenderResult result = render_corners(backend, scene, view);
+    if (progress) {
+        const std::uint64_t total = static_cast<std::uint64_t>(view.width) * view.height;
+        progress(total, total);
+    }
+    return result;
+}
+
+}  // namespace sphereflake

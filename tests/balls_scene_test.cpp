@@ -1,0 +1,93 @@
+// SPD's balls scene (docs/scene.md): every float layout gives bruteforce's picture to the
+// bit on it, at every ISA and walk; skiparray-2005 gives bruteforce-2005's; the picture does
+// not depend on the thread count; the rays are counted as SPD counts them.
+
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include "backends/registry.h"
+#include "core/scene_renderer.h"
+#include "tests/test_support.h"
+
+namespace sphereflake {
+namespace {
+
+RenderResult render_balls(const std::string& spec, int level, const View& view) {
+    const Scene& scene = scene_balls();
+    return render_scene(*test::build_backend(spec, level, scene.placement), scene, view);
+}
+
+void expect_same_picture(const Image& want, const Image& got, const std::string& what) {
+    ASSERT_EQ(want.channels, 3);
+    ASSERT_EQ(want.mean.size(), got.mean.size()) << what;
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < want.mean.size(); ++i) differing += want.mean[i] != got.mean[i];
+    EXPECT_EQ(differing, 0u) << what << ": channels that differ";
+}
+
+class BallsEveryOracleBackend : public testing::TestWithParam<std::string> {};
+
+// Reflections carry the incoherent rays: every variant meets them (walk=auto puts them on
+// the single-ray walk, walk=packet forces packets on them).
+TEST_P(BallsEveryOracleBackend, RendersItsOraclesPictureToTheBit) {
+    const BackendInfo& info = *find_backend(GetParam());
+    std::vector<std::string> specs = test::variant_specs(info.key);
+    specs.push_back(info.key);
+    const View view{72, 64, 1};
+    for (int level : {2, 4}) {
+        const Image want = render_balls(info.oracle, level, view).image;
+        for (const std::string& spec : specs)
+            expect_same_picture(want, render_balls(spec, level, view).image,
+                                spec + " level " + std::to_string(level));
+    }
+}
+
+std::vector<std::string> keys_with_exact_oracles() {
+    std::vector<std::string> keys;
+    for (const BackendInfo& info : backend_registry())
+        if (!info.oracle.empty()) keys.push_back(info.key);
+    return keys;
+}
+
+INSTANTIATE_TEST_SUITE_P(Registry, BallsEveryOracleBackend,
+                         testing::ValuesIn(keys_with_exact_oracles()), [](const auto& info) {
+                             std::string name = info.param;
+                             for (char& c : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return name;
+                         });
+
+TEST(BallsScene, OneAndTwoThreadsGiveIdenticalPictures) {
+    const View view{80, 72, 1};
+    const auto backend = test::build_backend("flake-wide", 4, Placement::kSpd);
+    Image one, two;
+    {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+        one = render_scene(*backend, scene_balls(), view).image;
+    }
+    {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+        two = render_scene(*backend, scene_balls(), view).image;
+    }
+    expect_same_picture(one, two, "two threads");
+}
+
+// SPD-BALLS.md's table for SF 4 (level 5) at 512 x 512, and its "within about 10%".
+TEST(BallsScene, CountsRaysAsSpdsTableDoes) {
+    const RenderResult r = render_balls("flake-wide", 5, View{512, 512, 1});
+    const RayCounts& c = r.stats.counts;
+    EXPECT_EQ(c.eye(), 513u * 513u);
+    EXPECT_EQ(c.eye_hits(), 513u * 513u);  // the floor fills the view: no background
+    EXPECT_NEAR(double(c.reflected()), 175095, 0.1 * 175095);
+    EXPECT_NEAR(double(c.shadow_total()), 954368, 0.1 * 954368);
+    EXPECT_EQ(r.stats.rays(), c.eye() + c.reflected() + c.shadow_total());
+    // Reflections stop at depth 5, the eye ray being depth 1.
+    EXPECT_GT(c.traced[5], 0u);
+    EXPECT_EQ(c.traced[6], 0u);
+}
+
+}  // namespace
+}  // namespace sphereflake
