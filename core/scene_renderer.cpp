@@ -43,8 +43,17 @@ struct CornerTracer {
     std::vector<std::uint8_t> blocked;
     std::vector<std::size_t> shadow_corner;
     std::vector<glm::dvec3> shadow_light;  ///< what each shadow ray adds when not blocked
-    SecondaryRays* capture = nullptr;      ///< where this tile's secondary rays go, if kept
-    std::uint64_t hit_count = 0;           ///< hits of the generation being shaded
+    /// A generation's shadow rays toward one light, before they are batched light by light:
+    /// rays from neighbouring points to one light share their paths (packet walks can
+    /// take them), where a hit's three rays do not.
+    struct ToLight {
+        std::vector<Ray> rays;
+        std::vector<std::size_t> corner;
+        std::vector<glm::dvec3> light;
+    };
+    std::vector<ToLight> to_light;
+    SecondaryRays* capture = nullptr;  ///< where this tile's secondary rays go, if kept
+    std::uint64_t hit_count = 0;       ///< hits of the generation being shaded
 
     void trace(int row0, int row1, int col0, int col1) {
         rays.clear(), paths.clear();
@@ -63,8 +72,16 @@ struct CornerTracer {
             backend->intersect(rays, hits);
             next_rays.clear(), next_paths.clear(), shadow.clear();
             shadow_corner.clear(), shadow_light.clear();
+            to_light.resize(scene->lights.size());
+            for (ToLight& t : to_light) t.rays.clear(), t.corner.clear(), t.light.clear();
             for (std::size_t k = 0; k < rays.size(); ++k)
                 shade(rays[k], hits[k], paths[k], depth, rule);
+            // Light by light; a corner's lights still add in their order.
+            for (const ToLight& t : to_light) {
+                shadow.insert(shadow.end(), t.rays.begin(), t.rays.end());
+                shadow_corner.insert(shadow_corner.end(), t.corner.begin(), t.corner.end());
+                shadow_light.insert(shadow_light.end(), t.light.begin(), t.light.end());
+            }
             counts.hits[d] += hit_count;
             hit_count = 0;
             counts.shadow[d] += shadow.size();
@@ -107,17 +124,18 @@ struct CornerTracer {
         // Shadow rays leave a sphere as the backend's rule says, the floor from its point.
         const Ray from = on_floor ? Ray{p, n, 0.0, kInfinity, kNoSphere}
                                   : leaving_ray(p, n, hit.sphere, rule);
-        for (const glm::dvec3& light : scene->lights) {
-            const glm::dvec3 to = light - p;
+        for (std::size_t li = 0; li < scene->lights.size(); ++li) {
+            const glm::dvec3 to = scene->lights[li] - p;
             const double distance = std::sqrt(dot(to, to));
             const glm::dvec3 l = to * (1.0 / distance);
             const double n_dot_l = dot(n, l);
             if (!(n_dot_l > 0)) continue;
             Ray sr = from;
             sr.direction = l, sr.tfar = distance;
-            shadow.push_back(sr);
-            shadow_corner.push_back(path.corner);
-            shadow_light.push_back(path.weight * light_term(s, intensity, n_dot_l, dot(r, l)));
+            ToLight& t = to_light[li];
+            t.rays.push_back(sr);
+            t.corner.push_back(path.corner);
+            t.light.push_back(path.weight * light_term(s, intensity, n_dot_l, dot(r, l)));
         }
         if (s.ks > 0 && depth < scene->max_depth) {
             Ray reflected = leaving_ray(p, n, hit.sphere, rule);
