@@ -58,6 +58,12 @@ BackendInfo layout_entry(std::string key, std::string description, int max_level
     return info;
 }
 
+/// `info` with compare's tolerance against the default backend on the balls scene.
+BackendInfo with_balls_tolerance(BackendInfo info, CompareTolerance tolerance) {
+    info.balls_tolerance_vs_default = tolerance;
+    return info;
+}
+
 /// `info` with compare's tolerance against the default backend.
 BackendInfo with_tolerance(BackendInfo info, CompareTolerance tolerance) {
     info.tolerance_vs_default = tolerance;
@@ -102,11 +108,16 @@ std::span<const BackendInfo> backend_registry() {
         // reproducibility.md), measured with `compare --backends skiparray,skiparray-2005`
         // then `diff --fail 0.0627`, 4 spp: at 1024^2 levels 1-4 0%, 5 0.0002%, 6 0.049%,
         // 7 0.79%, 8 1.61%, 9 1.98%; at 512^2 level 9 2.00%, at 256^2 2.06%. Allowed: 2.5%.
-        with_tolerance(entry<SkipArray2005>("skiparray-2005",
-                                            "the 2005 program's 72-byte double skip array, "
-                                            "bit-exact with its pictures",
-                                            kMaxFlakeLevel, "bruteforce-2005"),
-                       {0.0627, 2.5}),
+        // On the balls scene (reflections carry a differing hit on), measured the same way
+        // at 512^2: levels 4 0.072%, 5 0.127%, 6 0.277%, 7 1.41%, 8 2.66%, 9 3.60%; at
+        // 1024^2 level 9 3.55%. Allowed there: 5%.
+        with_balls_tolerance(
+            with_tolerance(entry<SkipArray2005>("skiparray-2005",
+                                                "the 2005 program's 72-byte double skip "
+                                                "array, bit-exact with its pictures",
+                                                kMaxFlakeLevel, "bruteforce-2005"),
+                           {0.0627, 2.5}),
+            {0.0627, 5.0}),
         embree_entry<EmbreeUser>("embree-user",
                                  "Embree user geometry calling the shared robust sphere test "
                                  "(bit-identical to skiparray)",
@@ -114,7 +125,8 @@ std::span<const BackendInfo> backend_registry() {
         // Embree's own intersector now and then picks another sphere. Pixels over 16/255,
         // measured as for skiparray-2005 at 1024^2, 4 spp: levels 1-3, 5, 6 0%; 4 and 7
         // 0.0001% (1 pixel), 8 0.0001%, 9 0.0003% (3 pixels; 5 differ at all, by at most
-        // 0.106). Allowed: 0.01% (104 pixels at 1024^2, none at 64^2).
+        // 0.106). Allowed: 0.01% (104 pixels at 1024^2, none at 64^2). On the balls scene
+        // at 512^2: levels 5 and 9 0%, 7 0.0015% (4 pixels): within it too.
         with_tolerance(embree_entry<EmbreeSpheres>("embree-spheres",
                                                    "Embree's built-in spheres and its own "
                                                    "intersector (what a user would pick "
@@ -138,10 +150,14 @@ std::span<const BackendInfo> backend_registry() {
                                "every sphere for every ray, robust float test (oracle; "
                                "levels 1-5)",
                                kBruteForceMaxLevel),
-        entry<BruteForce2005>("bruteforce-2005",
-                              "every sphere for every ray, 2005 double test (oracle; "
-                              "levels 1-5)",
-                              kBruteForceMaxLevel),
+        // The 2005 arithmetic, as skiparray-2005's: on the balls scene it differs from the
+        // float layouts as that does (levels 4 and 5: 0.072% and 0.127% of pixels over
+        // 16/255 at 512^2, the same pixels as skiparray-2005's).
+        with_balls_tolerance(entry<BruteForce2005>("bruteforce-2005",
+                                                   "every sphere for every ray, 2005 double "
+                                                   "test (oracle; levels 1-5)",
+                                                   kBruteForceMaxLevel),
+                             {0.0627, 5.0}),
     };
     return registry;
 }

@@ -66,7 +66,7 @@ std::vector<std::string> chosen_backends(const CompareOptions& o) {
     if (!specs.empty()) return specs;
     for (const BackendInfo& info : backend_registry())
         if (o.render.level <= info.max_level &&
-            fits_in_memory(info, o.render.level, o.render.view))
+            fits_in_memory(info, o.render.level, o.render.view, *find_scene(o.render.scene)))
             specs.push_back(info.key);
     return specs;
 }
@@ -98,12 +98,10 @@ bool pictures_are_the_defaults(const std::string& spec) {
 void choose_tolerance(const CompareOptions& o, const std::string& reference, Row& row) {
     row.tolerance = o.tolerance;
     row.tolerance_source = "options";
-    const BackendInfo* info = find_backend(row.backend);
-    if (o.tolerance_given || !pictures_are_the_defaults(reference) ||
-        !info->tolerance_vs_default)
-        return;
-    row.tolerance.fail = info->tolerance_vs_default->fail;
-    row.tolerance.fail_percent = info->tolerance_vs_default->fail_percent;
+    const auto& measured = tolerance_vs_default(*find_backend(row.backend), o.render.scene);
+    if (o.tolerance_given || !pictures_are_the_defaults(reference) || !measured) return;
+    row.tolerance.fail = measured->fail;
+    row.tolerance.fail_percent = measured->fail_percent;
     row.tolerance_source = "registry";
 }
 
@@ -300,7 +298,8 @@ int run_compare(CompareOptions& o) {
         rows.push_back(row);
     }
     for (const std::string& spec : specs)
-        check_memory(*find_backend(spec), o.render.level, o.render.view);
+        check_memory(*find_backend(spec), o.render.level, o.render.view,
+                     *find_scene(o.render.scene));
 
     const int threads = thread_count(o.render.threads);
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism,

@@ -220,7 +220,7 @@ int run_render(RenderOptions& o) {
     files.add("-o", o.output);
     if (o.heatmap_kind) files.add("--heatmap", raw_values_path(o.output));
     if (!o.stats_path.empty()) files.add("--stats", o.stats_path);
-    check_memory(*find_backend(o.backend), o.level, o.view);
+    check_memory(*find_backend(o.backend), o.level, o.view, *find_scene(o.scene));
 
     const int threads = thread_count(o.threads);
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism,

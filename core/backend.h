@@ -111,6 +111,9 @@ struct BackendInfo {
     /// compare's tolerance against the default backend for a backend that differs from it
     /// by design, measured (the registry says where); nullopt: it must be identical.
     std::optional<CompareTolerance> tolerance_vs_default = std::nullopt;
+    /// The same on the balls scene, where reflections carry a differing hit further; nullopt:
+    /// tolerance_vs_default there too.
+    std::optional<CompareTolerance> balls_tolerance_vs_default = std::nullopt;
     /// Why max_level is where it is, when it is not memory, completing "level N is deeper
     /// than ..." (flake-procedural: "flake-procedural's float centres can separate"); empty:
     /// the plain "takes levels 1 to N".
@@ -122,6 +125,15 @@ struct BackendInfo {
     /// backends/registry.h), sphereflake_bench --variants each option.
     std::vector<std::vector<std::string>> variant_options = {};
 };
+
+/// compare's tolerance for `info` on the scene named `scene` (the balls one where it is
+/// given, else the 2005 one).
+inline const std::optional<CompareTolerance>& tolerance_vs_default(const BackendInfo& info,
+                                                                   std::string_view scene) {
+    if (scene == "balls" && info.balls_tolerance_vs_default)
+        return info.balls_tolerance_vs_default;
+    return info.tolerance_vs_default;
+}
 
 /// The one-line complaint about `level` for the backend `spec` (an entry's key, maybe with
 /// options), or "" when the backend takes the level.

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <OpenImageIO/imagebuf.h>
 #include <gtest/gtest.h>
 #include <tbb/info.h>
 #include <nlohmann/json.hpp>
@@ -115,6 +116,35 @@ TEST_F(CliTest, ThreadsReportedAreThoseThatRan) {
         run_cli(dir_, {"render", "--level", "2", "--size", "8", "--threads", "1"});
     ASSERT_EQ(one.exit_code, 0) << one.err;
     EXPECT_NE(one.out.find(", 1 thread\n"), std::string::npos) << one.out;
+}
+
+// The balls scene: its defaults (level 5 here taken as 3, 512 x 512 here 40 x 24), a colour
+// picture, and the rays by kind in the summary and the JSON.
+TEST_F(CliTest, BallsSceneRendersColourAndCountsRaysByKind) {
+    const CliRun run = run_cli(dir_, {"render", "--scene", "balls", "--level", "3", "--size",
+                                      "40x24", "-o", "b.png", "--stats", "s.json"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.out.find("scene balls"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("reflected"), std::string::npos) << run.out;
+    int width = 0, height = 0;
+    const OIIO::ImageSpec spec = OIIO::ImageBuf((dir_ / "b.png").string()).spec();
+    EXPECT_EQ(spec.nchannels, 3);
+    width = spec.width, height = spec.height;
+    EXPECT_EQ(width, 40);
+    EXPECT_EQ(height, 24);
+    const auto stats = nlohmann::json::parse(read_text(dir_ / "s.json"));
+    EXPECT_EQ(stats["scene"], "balls");
+    const auto& rays = stats["rays_by_kind"];
+    EXPECT_EQ(rays["eye"], 41 * 25);
+    EXPECT_EQ(stats["primary_rays"], 41 * 25);
+    EXPECT_GT(rays["reflected"].get<std::uint64_t>(), 0u);
+    EXPECT_EQ(rays["by_depth"].size(), 5u);
+    EXPECT_EQ(stats["rays"].get<std::uint64_t>(), rays["eye"].get<std::uint64_t>() +
+                                                      rays["reflected"].get<std::uint64_t>() +
+                                                      rays["shadow"].get<std::uint64_t>());
+    // The default level and size are the scene's: SPD's SF 4 at 512 x 512.
+    const CliRun info = run_cli(dir_, {"info", "--scene", "balls"});
+    EXPECT_EQ(info.out.rfind("scene balls, level 5: 7,381 spheres", 0), 0u) << info.out;
 }
 
 TEST_F(CliTest, RenderWritesImageSummaryAndStats) {
