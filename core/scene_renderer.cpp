@@ -15,9 +15,10 @@
 namespace sphereflake {
 namespace {
 
-// 16 x 16 corners: a first batch of 256 eye rays, as the 2005 tracer's tiles hold 1,024
-// samples of 256 pixels.
-constexpr int kTileSize = 16;
+// 32 x 32 corners: a first batch of 1,024 eye rays, as the 2005 tracer's tiles hold 1,024
+// samples. Measured against 16 x 16 (level 7, 1024^2, 3 runs each): flake-wide 0.50 ->
+// 0.454 s, embree-spheres 0.758 -> 0.726 s (docs/experiments.md).
+constexpr int kTileSize = 32;
 
 /// A ray still on its way, and what its answer is worth to the corner it started from.
 struct PathRay {
