@@ -1,5 +1,6 @@
 #include "cli/options.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -202,6 +203,15 @@ void finish_render_options(RenderOptions& o) {
                 o.output + "'");
     }
     if (o.output.empty()) o.output = "flake.png";
+    const auto ends_with_pgm = [](const std::string& path) {
+        if (path.size() < 4) return false;
+        std::string ext = path.substr(path.size() - 4);
+        for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        return ext == ".pgm";
+    };
+    if (scene.corner_rays && ends_with_pgm(o.output))
+        throw UsageError("-o: a .pgm file is grey and the " + o.scene +
+                         " scene's picture is in colour; use .png, .ppm, .tif or .exr");
     // The walk's work exists only where the backend counts it (not in Embree).
     const bool needs_counts =
         o.count || (o.heatmap_kind && *o.heatmap_kind != CostKind::kCycles);

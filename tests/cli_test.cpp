@@ -68,6 +68,7 @@ const BadInput kBadInputs[] = {
     {{"--scene", "spd"}, "2005, balls"},  // lists the scenes
     {{"--scene", ""}, "--scene"},
     {{"--scene", "balls", "--spp", "4"}, "--spp"},
+    {{"--scene", "balls", "-o", "b.pgm"}, ".pgm"},
     {{"--scene", "balls", "--count"}, "--count"},
     {{"--scene", "balls", "--heatmap", "nodes"}, "--heatmap"},
     {{"--scene", "balls", "--level", "6", "--backend", "bruteforce"}, "--level"},
