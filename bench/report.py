@@ -27,7 +27,7 @@ ROOT = os.path.dirname(HERE)
 BENCH = os.path.join(ROOT, "build", "bin", "sphereflake_bench")
 DOCS = os.path.join(ROOT, "docs")
 EMBREE = ("embree-user", "embree-spheres")  # ratios are against the faster of the two
-KINDS = ("primary", "shadow", "random")
+KINDS = ("primary", "shadow", "random", "reflect", "lights")
 NAME = re.compile(r"BM_(?P<what>Build|Trace)/(?P<backend>[^/]+)/level:(?P<level>\d+)"
                   r"(?:/rays:(?P<rays>\w+))?(?:/workers:(?P<workers>\d+))?")
 UNIT = {"ms": 1e3, "us": 1e6, "ns": 1e9, "s": 1}
@@ -137,7 +137,7 @@ def ratio_text(mine, theirs, higher_is_better=True):
 def plots(builds, traces, backends, levels, workers):
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4), sharey=True)
+    fig, axes = plt.subplots(1, len(KINDS), figsize=(4.4 * len(KINDS), 4), sharey=True)
     for ax, kind in zip(axes, KINDS):
         for b in backends:
             xs = [l for l in levels if (b, l, kind, workers) in traces]
@@ -189,7 +189,9 @@ def describe_run(context, source):
         f"({int(c.get('rays_primary', 0)):,} rays); random = {int(c.get('rays_random', 0)):,} "
         "seeded rays from a ball of radius 3 through the flake's ball; shadow = the shadow rays "
         "of skiparray's lit primary hits (their count per level is in the table of work per "
-        "ray). Every backend's answers were checked against skiparray's before it was timed.",
+        "ray); reflect and lights = every reflection ray and every shadow ray toward the three "
+        "lights of one render of the balls scene at the same side (levels 6, 8, 9 only). "
+        "Every backend's answers were checked against skiparray's before it was timed.",
         f"- Load average (1, 5, 15 min) when each level's run started: {load_text}. The "
         "machine is shared and noisy; every figure is the median of its repetitions with "
         "their min-max in brackets, and a ratio whose two min-max ranges overlap is marked "
@@ -295,8 +297,8 @@ def readme_summary(report, builds, traces, source):
              f"CPUs), the run [docs/performance.md](docs/performance.md) shows in full: "
              f"median Mrays/s on {w} threads, and in brackets the ratio to the faster Embree "
              "backend of the same run (above 1: faster than Embree; `~` within noise).", "",
-             "| level | backend | build s | bytes/sphere | primary | shadow | random |",
-             "|---|---|---|---|---|---|---|"]
+             "| level | backend | build s | bytes/sphere | " + " | ".join(KINDS) + " |",
+             "|---|---|---|---|" + "---|" * len(KINDS)]
     backends = sorted({b for b, *_ in traces}, key=lambda b: (b.startswith("embree"), b))
     for l in SUMMARY_LEVELS:
         for b in backends:
