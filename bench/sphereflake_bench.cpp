@@ -227,6 +227,13 @@ benchmark::internal::Benchmark* with_spread(benchmark::internal::Benchmark* b) {
 /// they more than double the suite's time.
 bool g_variants = false;
 
+/// --scene=2005|balls: only that scene's rows (2005: builds and the primary, shadow and
+/// random rays; balls: the reflect and lights rays and the whole render); both by default.
+std::string g_scene;
+bool scene_taken(bool balls) {
+    return g_scene.empty() || (g_scene == "balls") == balls;
+}
+
 /// Every registry key (and, with --variants, the variants).
 std::vector<std::string> bench_specs() {
     std::vector<std::string> specs;
@@ -247,7 +254,9 @@ void register_benchmarks() {
     for (int level = kFirstLevel; level <= kLastLevel; ++level) {
         for (const std::string& key : bench_specs()) {
             const BackendInfo& info = *find_backend(key);
-            if (info.key.rfind("bruteforce", 0) == 0 || level > info.max_level) continue;
+            if (info.key.rfind("bruteforce", 0) == 0 || level > info.max_level ||
+                !scene_taken(false))
+                continue;
             const std::string tag = key + "/level:" + std::to_string(level);
             with_spread(benchmark::RegisterBenchmark(("BM_Build/" + tag).c_str(),
                                                      build_benchmark, key, level))
@@ -263,6 +272,7 @@ void register_benchmarks() {
                                  RayKind::kReflect, RayKind::kLights})
                 for (int threads : thread_counts) {
                     if (on_balls(kind) && level != 6 && level != 8 && level != 9) continue;
+                    if (!scene_taken(on_balls(kind))) continue;
                     with_spread(
                         benchmark::RegisterBenchmark(
                             ("BM_Trace/" + key + "/level:" + std::to_string(level) +
@@ -276,7 +286,7 @@ void register_benchmarks() {
                         ->MinTime(0.1)
                         ->Repetitions(kTraceRepetitions);
                 }
-            if (level == 5 || level == 7 || level == 9)
+            if ((level == 5 || level == 7 || level == 9) && scene_taken(true))
                 for (int threads : thread_counts)
                     with_spread(benchmark::RegisterBenchmark(
                                     ("BM_Render/" + key + "/level:" + std::to_string(level) +
@@ -318,13 +328,28 @@ int main(int argc, char** argv) {
             sb::g_variants = true;
             continue;
         }
+        if (arg.rfind("--scene=", 0) == 0) {
+            const std::string_view scene = arg.substr(8);
+            if (scene != "2005" && scene != "balls") {
+                std::fprintf(stderr, "sphereflake_bench: --scene: '%s' is not 2005 or balls\n",
+                             argv[i] + 8);
+                return 2;
+            }
+            sb::g_scene = std::string(scene);
+            continue;
+        }
         if (arg == "--help" || arg == "-h")
             std::printf(
-                "sphereflake_bench [--image=N] [--variants] [Google Benchmark flags]\n"
+                "sphereflake_bench [--image=N] [--variants] [--scene=2005|balls] [Google "
+                "Benchmark flags]\n"
                 "  --image=N   side of the primary view, %d to %d (default 1024, 4 spp);\n"
                 "              random rays are N^2. Recorded in the JSON context.\n"
                 "  --variants  also every layout at each narrower ISA this CPU runs and with\n"
-                "              each walk forced.\n\n",
+                "              each walk forced.\n"
+                "  --scene=S   only the 2005 scene's rows (builds; primary, shadow, random\n"
+                "              rays) or the balls scene's (reflect and lights rays captured\n"
+                "              from its render; BM_Render/KEY/level:N/scene:balls); both by\n"
+                "              default.\n\n",
                 sb::kMinImage, sb::kMaxImage);
         listing |= arg.rfind("--benchmark_list_tests", 0) == 0 &&
                    arg != "--benchmark_list_tests=false";

@@ -94,6 +94,32 @@ TEST(BenchSmoke, VariantsCoverEveryLayoutsIsaAndWalk) {
     std::filesystem::remove_all(dir);
 }
 
+// The balls scene's ray sets, captured from its render, reach every backend and are checked
+// against skiparray's answers before they are timed (a disagreement would be an error row).
+TEST(BenchSmoke, BallsSceneRaySetsRunOnEveryBackend) {
+    const std::filesystem::path dir = test::make_temp_dir();
+    const std::string command = std::string(SPHEREFLAKE_BENCH) +
+                                " --scene=balls --image=32 --benchmark_filter='level:6/rays:"
+                                "(reflect|lights)/workers:1' --benchmark_out=" +
+                                (dir / "bench.json").string() +
+                                " --benchmark_out_format=json > " + (dir / "log").string();
+    ASSERT_EQ(std::system(command.c_str()), 0) << test::read_text(dir / "log");
+    const auto report = nlohmann::json::parse(test::read_text(dir / "bench.json"));
+    std::size_t rows = 0;
+    for (const auto& b : report["benchmarks"]) {
+        if (b["run_type"] == "aggregate") continue;
+        ++rows;
+        const std::string name = b["name"];
+        EXPECT_FALSE(b.contains("error_occurred") && b["error_occurred"].get<bool>()) << name;
+        EXPECT_GT(b["rays"].get<double>(), 0) << name;
+    }
+    std::size_t backends = 0;
+    for (const BackendInfo& info : backend_registry())
+        backends += info.key.rfind("bruteforce", 0) != 0;
+    EXPECT_EQ(rows, backends * 2 * 5);  // reflect and lights, 5 repetitions each
+    std::filesystem::remove_all(dir);
+}
+
 TEST(BenchSmoke, ImageSideIsParsedStrictly) {
     for (const char* bad : {"64abc", "", "-64", "7", "8193", "1e3"}) {
         const std::string command = std::string(SPHEREFLAKE_BENCH) + " --image=" + bad +
