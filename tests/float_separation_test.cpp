@@ -117,14 +117,23 @@ TEST(FloatSeparation, HoldsDownToTheProceduralLimitAndNotOneLevelMore) {
 // Sampling aside, the deepest level holds for every family: no centre coordinate reaches 2
 // (the flake's extent is below 2), where float's spacing is 2^-23, so rounding moves a centre
 // by at most sqrt(3) 2^-24 and a contact by at most twice that, 2.06e-7, below the radius of
-// the deepest spheres, 2.09e-7 (and three times the radius one level deeper).
+// the deepest spheres, 2.09e-7 (and three times the radius one level deeper). SPD's flake is
+// the same argument halved, exactly in binary: extent below 1, spacing 2^-24, worst contact
+// error 1.03e-7 against a deepest radius of 1.05e-7; so flake-procedural takes level 15 on
+// both scenes.
 TEST(FloatSeparation, RoundingCannotDetachAChildAtTheDeepestLevel) {
-    const FlakeLayout layout(kMaxProceduralLevel);
-    EXPECT_LT(subtree_extent(layout.depth(0)), 2.0);
-    const double worst_contact_error = 2 * std::sqrt(3.0) * 0x1p-24;
-    const double deepest_radius = layout.depth(kMaxProceduralLevel - 1).radius;
-    EXPECT_LT(worst_contact_error, deepest_radius);
-    EXPECT_GT(worst_contact_error, deepest_radius / 3);  // the guarantee ends here
+    for (const Placement placement : {Placement::k2005, Placement::kSpd}) {
+        const FlakeLayout layout(kMaxProceduralLevel, placement);
+        const double extent = subtree_extent(layout.depth(0));
+        const double bound = placement == Placement::kSpd ? 1.0 : 2.0;
+        EXPECT_LT(extent, bound) << to_string(placement);
+        // Float spacing below `bound` is bound * 2^-24; a centre moves by half of it per
+        // coordinate.
+        const double worst_contact_error = 2 * std::sqrt(3.0) * bound * 0x1p-25;
+        const double deepest_radius = layout.depth(kMaxProceduralLevel - 1).radius;
+        EXPECT_LT(worst_contact_error, deepest_radius) << to_string(placement);
+        EXPECT_GT(worst_contact_error, deepest_radius / 3) << to_string(placement);
+    }
 }
 
 }  // namespace
