@@ -38,19 +38,17 @@ struct CornerTracer {
     glm::dvec3* colours;  ///< the corner grid
     RayCounts counts;
 
-    std::vector<Ray> rays, next_rays, shadow;
+    std::vector<Ray> rays, next_rays;
     std::vector<PathRay> paths, next_paths;
     std::vector<Hit> hits;
     std::vector<std::uint8_t> blocked;
-    std::vector<std::size_t> shadow_corner;
-    std::vector<glm::dvec3> shadow_light;  ///< what each shadow ray adds when not blocked
-    /// A generation's shadow rays toward one light, before they are batched light by light:
-    /// rays from neighbouring points to one light share their paths (packet walks can
-    /// take them), where a hit's three rays do not.
+    /// A generation's shadow rays toward one light, traced as one batch per light: rays from
+    /// neighbouring points to one light share their paths (packet walks can take them),
+    /// where a hit's three rays do not.
     struct ToLight {
         std::vector<Ray> rays;
         std::vector<std::size_t> corner;
-        std::vector<glm::dvec3> light;
+        std::vector<glm::dvec3> light;  ///< what each ray adds when not blocked
     };
     std::vector<ToLight> to_light;
     SecondaryRays* capture = nullptr;  ///< where this tile's secondary rays go, if kept
@@ -71,31 +69,27 @@ struct CornerTracer {
             counts.traced[d] += rays.size();
             hits.resize(rays.size());
             backend->intersect(rays, hits);
-            next_rays.clear(), next_paths.clear(), shadow.clear();
-            shadow_corner.clear(), shadow_light.clear();
+            next_rays.clear(), next_paths.clear();
             to_light.resize(scene->lights.size());
             for (ToLight& t : to_light) t.rays.clear(), t.corner.clear(), t.light.clear();
             for (std::size_t k = 0; k < rays.size(); ++k)
                 shade(rays[k], hits[k], paths[k], depth, rule);
-            // Light by light; a corner's lights still add in their order.
-            for (const ToLight& t : to_light) {
-                shadow.insert(shadow.end(), t.rays.begin(), t.rays.end());
-                shadow_corner.insert(shadow_corner.end(), t.corner.begin(), t.corner.end());
-                shadow_light.insert(shadow_light.end(), t.light.begin(), t.light.end());
-            }
             counts.hits[d] += hit_count;
             hit_count = 0;
-            counts.shadow[d] += shadow.size();
-            if (capture) {
-                capture->shadow.insert(capture->shadow.end(), shadow.begin(), shadow.end());
+            if (capture)
                 capture->reflected.insert(capture->reflected.end(), next_rays.begin(),
                                           next_rays.end());
+            // Light by light, so a corner's lights add in their order.
+            for (const ToLight& t : to_light) {
+                counts.shadow[d] += t.rays.size();
+                if (capture)
+                    capture->shadow.insert(capture->shadow.end(), t.rays.begin(), t.rays.end());
+                blocked.resize(t.rays.size());
+                backend->occluded(t.rays, blocked);
+                for (std::size_t m = 0; m < t.rays.size(); ++m)
+                    if (!blocked[m] && !floor_blocks(t.rays[m]))
+                        colours[t.corner[m]] += t.light[m];
             }
-            blocked.resize(shadow.size());
-            backend->occluded(shadow, blocked);
-            for (std::size_t m = 0; m < shadow.size(); ++m)
-                if (!blocked[m] && !floor_blocks(shadow[m]))
-                    colours[shadow_corner[m]] += shadow_light[m];
             std::swap(rays, next_rays), std::swap(paths, next_paths);
         }
     }
