@@ -2,13 +2,11 @@
 // The first visits of every single-ray walk, done for a whole group at once: each ray of a
 // group tests the root, then (when it meets the root's bound) the root's family, opened once
 // for the group, so those tests run with one ray per lane and every lane shares the
-// family's centres. Where the source can gather its families lane by lane (stored ones),
-// each ray's next visit, the nearest root child, is done in lanes too. Each lane does exactly
-// SingleWalker's tests in its order (spheres j = 0..8 against the running closest hit, then
-// the child bounds against the final one, pushed as step() pushes them), and hands the walk
-// the stack it would have had. Measured (docs/experiments.md): on random rays these two visits
-// were a third of a level-6 walk, each a chain of dependent tests and branches per ray.
-// Per-ISA code.
+// family's centres. Each lane does exactly SingleWalker's tests in its order (spheres
+// j = 0..8 against the running closest hit, then the child bounds against the final one,
+// pushed as step() pushes them), and hands the walk the stack it would have had. (A second
+// visit in lanes, each ray's nearest root child with its family gathered, was dropped:
+// measured slower, docs/experiments.md, 2026-12-16.) Per-ISA code.
 
 #include <cstdint>
 
@@ -25,8 +23,8 @@ template <int W, typename Source>
 struct GroupStart {
     using Id = typename Source::Id;
     using Entry = WalkEntry<typename Source::Node>;
-    /// The root's 9 children, less the one the second visit popped, plus that one's 9.
-    static constexpr int kPending = 18;
+    /// The root's 9 children.
+    static constexpr int kPending = 9;
 
     Source source;  ///< what the group opened (a placed source keeps the root's family)
     WalkFound<Id> found[W];
@@ -57,9 +55,9 @@ void start_group(GroupStart<W, Source>& g, const FloatRayLanes<W>& r,
         g.found[l] = WalkFound<Id>{t, id, c, d};
         if constexpr (AnyHit) visiting &= ~(1u << l), finished |= 1u << l;
     };
-    // The candidates of one sphere among `lanes`, offered in lane order.
+    // The candidates of sphere `id` (centre c, at depth d) among `lanes`, in lane order.
     const auto offer_sphere = [&](const LaneProjection<W>& p, Floats<W> radius_sq,
-                                  unsigned lanes, auto&& id_of, auto&& centre_of, int d) {
+                                  unsigned lanes, Id id, const glm::vec3& c, int d) {
         unsigned candidates =
             cmp_bits<Cmp::kGe, W>(radius_sq - p.miss_sq, splat<W>(0.0f)) & lanes;
         if (!candidates) return;
@@ -67,35 +65,7 @@ void start_group(GroupStart<W, Source>& g, const FloatRayLanes<W>& r,
         candidates &= cmp_bits<Cmp::kGt, W>(t, tnear) & cmp_bits<Cmp::kLe, W>(t, closest);
         for (; candidates; candidates &= candidates - 1) {
             const int l = __builtin_ctz(candidates);
-            offer(l, t[l], id_of(l), centre_of(l), d);
-        }
-    };
-
-    // A family visit by each ray of `lanes`, counted as SingleWalker::step() counts one.
-    const auto count_visits = [&](unsigned lanes, bool inner) {
-        if constexpr (Count) {
-            const auto rays = static_cast<std::uint64_t>(__builtin_popcount(lanes));
-            counts->nodes += rays;
-            counts->sphere_tests += 9 * rays;
-            if (inner) counts->bound_tests += 9 * rays;
-        }
-    };
-
-    // The child bounds each ray of `lanes` meets (against its closest hit after the family's
-    // spheres), pushed as step() pushes them: in child order, above base_of(l).
-    const auto push_bounds = [&](const LaneProjection<W>* proj, float bound, unsigned lanes,
-                                 auto&& node_of, auto&& base_of, int d) {
-        const Floats<W> bound_sq = splat<W>(bound);
-        for (int j = 0; j < 9; ++j) {
-            const Floats<W> disc = bound_sq - proj[j].miss_sq;
-            unsigned meets = segment_meets_ball_bits<W>(proj[j], disc, tnear, closest) & lanes;
-            for (; meets; meets &= meets - 1) {
-                const int l = __builtin_ctz(meets);
-                const auto node = node_of(l, j);
-                source.prefetch(node);
-                push_sorted(g.stack[l], base_of(l), g.top[l],
-                            Entry{proj[j].along[l], disc[l], node, d});
-            }
+            offer(l, t[l], id, c, d);
         }
     };
 
@@ -104,9 +74,7 @@ void start_group(GroupStart<W, Source>& g, const FloatRayLanes<W>& r,
     const LaneProjection<W> root =
         project_lanes<W>(r.ox, r.oy, r.oz, r.dx, r.dy, r.dz, splat<W>(root_centre.x),
                          splat<W>(root_centre.y), splat<W>(root_centre.z));
-    offer_sphere(
-        root, splat<W>(source.depth(0).radius_sq), traced_bits, [](int) { return Id(0); },
-        [&](int) { return root_centre; }, 0);
+    offer_sphere(root, splat<W>(source.depth(0).radius_sq), traced_bits, Id(0), root_centre, 0);
     if (source.level() > 1) {
         const LaneSpan<W> span = ball_span_lanes<W>(root, splat<W>(source.depth(0).bound_sq));
         visiting = mask_bits<W>(traced & (span.entry < closest) & (span.exit > tnear)) &
@@ -118,7 +86,12 @@ void start_group(GroupStart<W, Source>& g, const FloatRayLanes<W>& r,
         const auto family = source.open(source.root(), 0);
         const auto& child = source.depth(1);
         const bool inner = 2 < source.level();
-        count_visits(visiting, inner);
+        if constexpr (Count) {  // a family visit per ray, as SingleWalker::step() counts one
+            const auto rays = static_cast<std::uint64_t>(__builtin_popcount(visiting));
+            counts->nodes += rays;
+            counts->sphere_tests += 9 * rays;
+            if (inner) counts->bound_tests += 9 * rays;
+        }
         const Floats<W> radius_sq = splat<W>(child.radius_sq);
         LaneProjection<W> proj[9];
         for (int j = 0; j < 9; ++j) {
@@ -126,59 +99,21 @@ void start_group(GroupStart<W, Source>& g, const FloatRayLanes<W>& r,
             proj[j] = project_lanes<W>(r.ox, r.oy, r.oz, r.dx, r.dy, r.dz, splat<W>(c.x),
                                        splat<W>(c.y), splat<W>(c.z));
             const Id id = family.first_id + Id(j) * child.id_step;
-            offer_sphere(
-                proj[j], radius_sq, visiting, [&](int) { return id; }, [&](int) { return c; },
-                1);
+            offer_sphere(proj[j], radius_sq, visiting, id, c, 1);
         }
-        if (inner)
-            push_bounds(
-                proj, child.bound_sq, visiting, [&](int, int j) { return family.child(j); },
-                [](int) { return 0; }, 1);
-    }
-
-    if constexpr (Source::kGathers) {
-        // The second visit: each ray's next pop, the nearest root child (the top of its
-        // stack), unless it lies beyond the closest hit (then the walk drops it itself).
-        unsigned second = 0;
-        Floats<W> key = splat<W>(0.0f), key_disc = splat<W>(0.0f);
-        typename Source::Node nodes[W];
-        for (unsigned lanes = visiting; lanes; lanes &= lanes - 1) {
-            const int l = __builtin_ctz(lanes);
-            if (g.top[l] == 0) continue;
-            const Entry& e = g.stack[l][g.top[l] - 1];
-            key[l] = e.along, key_disc[l] = e.disc, nodes[l] = e.node;
-            second |= 1u << l;
-        }
-        const Floats<W> to_far = key - closest;
-        second &= ~(cmp_bits<Cmp::kGt, W>(to_far, splat<W>(0.0f)) &
-                    cmp_bits<Cmp::kGt, W>(to_far * to_far, key_disc));
-        if (second) {
-            int base[W];
-            for (unsigned lanes = second; lanes; lanes &= lanes - 1) {
-                const int l = __builtin_ctz(lanes);
-                base[l] = --g.top[l];  // popped: its children go above the rest
+        // The child bounds each ray meets (against its closest hit after the family's
+        // spheres), pushed as step() pushes them, in child order.
+        const Floats<W> bound_sq = splat<W>(inner ? child.bound_sq : 0.0f);
+        for (int j = 0; inner && j < 9; ++j) {
+            const Floats<W> disc = bound_sq - proj[j].miss_sq;
+            unsigned meets =
+                segment_meets_ball_bits<W>(proj[j], disc, tnear, closest) & visiting;
+            for (; meets; meets &= meets - 1) {
+                const int l = __builtin_ctz(meets);
+                const auto node = family.child(j);
+                source.prefetch(node);
+                push_sorted(g.stack[l], 0, g.top[l], Entry{proj[j].along[l], disc[l], node, 1});
             }
-            const auto& child = source.depth(2);
-            const bool inner = 3 < source.level();
-            count_visits(second, inner);
-            const auto families = source.template open_lanes<W>(nodes, second, 1);
-            const Floats<W> radius_sq = splat<W>(child.radius_sq);
-            LaneProjection<W> proj[9];
-            for (int k = 0; k < 9; ++k) {
-                Floats<W> x, y, z;
-                families.centre(k, x, y, z);
-                proj[k] = project_lanes<W>(r.ox, r.oy, r.oz, r.dx, r.dy, r.dz, x, y, z);
-                offer_sphere(
-                    proj[k], radius_sq, second,
-                    [&](int l) { return families.first_id(l) + Id(k) * child.id_step; },
-                    [&](int l) { return glm::vec3(x[l], y[l], z[l]); }, 2);
-                if constexpr (AnyHit) second &= visiting;
-            }
-            if (inner)
-                push_bounds(
-                    proj, child.bound_sq, second,
-                    [&](int l, int k) { return families.child(l, k); },
-                    [&](int l) { return base[l]; }, 2);
         }
     }
 

@@ -38,9 +38,6 @@ struct PlacedFamilies {
         Node child(int j) const { return {j}; }
     };
 
-    /// Placing is the work a gather would save; the group's second visit is not done.
-    static constexpr bool kGathers = false;
-
     const ProceduralScene* s = nullptr;
     /// families[d]: the children placed at depth d; families[0] holds the root alone.
     PlacedFamily families[kMaxProceduralLevel];

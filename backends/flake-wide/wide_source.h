@@ -49,27 +49,6 @@ struct StoredFamilies {
         }
     };
 
-    /// The children of one node per lane, gathered (the group's second visit).
-    template <int W>
-    struct LaneChildren {
-        const float* base;  ///< the first family's first float
-        Ints<W> at;         ///< per lane: where its family starts, in floats
-        UInts<W> first;     ///< per lane: the first child's id
-        std::uint32_t id_step;
-        const Node* nodes;
-
-        void centre(int k, Floats<W>& x, Floats<W>& y, Floats<W>& z) const {
-            x = gather<W>(base, at + k), y = gather<W>(base, at + 9 + k),
-            z = gather<W>(base, at + 18 + k);
-        }
-        Id first_id(int l) const { return first[l]; }
-        Node child(int l, int k) const {
-            const auto j = static_cast<std::uint32_t>(k);
-            return {9 * nodes[l].family + 1 + j, first[l] + j * id_step};
-        }
-    };
-    static constexpr bool kGathers = true;
-
     const WideScene* s = nullptr;
 
     StoredFamilies() = default;  ///< for walkers, which adopt() a group's
@@ -82,20 +61,6 @@ struct StoredFamilies {
     Children open(const Node& n, int depth) const {
         return {s->families[n.family], n.family, n.id + 1,
                 s->depths[static_cast<std::size_t>(depth) + 1].id_step};
-    }
-    /// The families of nodes[l] (at `depth`) for the lanes of `lanes`; the others read
-    /// family 0, and are not used.
-    template <int W>
-    LaneChildren<W> open_lanes(const Node* nodes, unsigned lanes, int depth) const {
-        constexpr int kFamilyFloats = sizeof(Family) / sizeof(float);
-        LaneChildren<W> children{s->families[0].x, Ints<W>{}, UInts<W>{},
-                                 s->depths[static_cast<std::size_t>(depth) + 1].id_step, nodes};
-        for (int l = 0; l < W; ++l) {
-            if (!(lanes >> l & 1u)) continue;
-            children.at[l] = static_cast<std::int32_t>(nodes[l].family) * kFamilyFloats;
-            children.first[l] = nodes[l].id + 1;
-        }
-        return children;
     }
     void prefetch(const Node& n) const { __builtin_prefetch(&s->families[n.family]); }
     /// A walk carries on from the group's source: nothing to take but the scene.
