@@ -187,10 +187,10 @@ void finish_render_options(RenderOptions& o) {
     const BackendInfo* backend = find_backend(o.backend);
     if (const std::string error = level_error(*backend, o.backend, o.level); !error.empty())
         throw UsageError("--level: " + error);
-    if (scene.corner_rays && (o.count || !o.heatmap.empty()))
-        throw UsageError(std::string(o.count ? "--count" : "--heatmap") +
-                         ": the balls scene's walk is not counted per pixel yet; use the 2005 "
-                         "scene (the render summary counts its rays by kind)");
+    if (scene.corner_rays && !o.heatmap.empty())
+        throw UsageError(
+            "--heatmap: the balls scene has no cost picture yet; use the 2005 "
+            "scene (--count counts the balls scene's walk)");
     if (!o.heatmap.empty()) {
         o.heatmap_kind = parse_cost_kind(o.heatmap);
         if (!o.heatmap_kind)

@@ -241,7 +241,8 @@ int run_render(RenderOptions& o) {
     std::optional<TraversalCounts> counts;
     if (o.count) {
         progress.stage(o.backend + ": counting the walk's work (untimed)");
-        counts = count_view(*backend, o.view);
+        counts = scene.corner_rays ? count_scene(*backend, scene, o.view)
+                                   : count_view(*backend, o.view);
     }
     progress.stage(o.backend + ": writing " + o.output);
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <tbb/blocked_range2d.h>
+#include <tbb/combinable.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
@@ -198,7 +199,44 @@ RenderResult render_corners(const Backend& backend, const Scene& scene, const Vi
     return result;
 }
 
+/// A backend that answers as `inner` does and counts, with `inner`'s counting walk, the work
+/// of every batch it is asked: a render through it counts exactly the rays it traces.
+class CountingBackend : public Backend {
+  public:
+    explicit CountingBackend(const Backend& inner) : inner_(inner) {}
+
+    void intersect(std::span<const Ray> rays, std::span<Hit> hits) const override {
+        inner_.intersect(rays, hits);
+        totals_.local() += *inner_.count_traversal(rays, false);
+    }
+    void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const override {
+        inner_.occluded(rays, blocked);
+        totals_.local() += *inner_.count_traversal(rays, true);
+    }
+    ShadowRule shadow_rule() const override { return inner_.shadow_rule(); }
+    TraversalCounts total() const {
+        TraversalCounts sum;
+        totals_.combine_each([&](const TraversalCounts& c) { sum += c; });
+        return sum;
+    }
+
+  protected:
+    BuildStats build_structure(const FlakeLayout&) override { return {}; }  // never built
+
+  private:
+    const Backend& inner_;
+    mutable tbb::combinable<TraversalCounts> totals_;
+};
+
 }  // namespace
+
+std::optional<TraversalCounts> count_scene(const Backend& backend, const Scene& scene,
+                                           const View& view) {
+    if (!backend.count_traversal({}, false)) return std::nullopt;
+    const CountingBackend counting(backend);
+    render_scene(counting, scene, view);
+    return counting.total();
+}
 
 SecondaryRays capture_secondary_rays(const Backend& backend, const Scene& scene,
                                      const View& view) {

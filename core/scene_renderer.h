@@ -2,6 +2,7 @@
 // Renders a scene (core/scene.h): the 2005 one by core/renderer.h's two-batch tracer, one
 // with reflections generation by generation (docs/scene.md, "How a frame is traced").
 
+#include <optional>
 #include <vector>
 
 #include "core/renderer.h"
@@ -21,6 +22,12 @@ RenderResult render_scene(const Backend& backend, const Scene& scene, const View
 struct SecondaryRays {
     std::vector<Ray> reflected, shadow;
 };
+
+/// The walk's work over every ray a render_scene() of `scene` traces (eye, shadow and
+/// reflection rays, in the render's own batches), from the backend's counting walks in a
+/// separate, untimed pass; nullopt where the backend does not count.
+std::optional<TraversalCounts> count_scene(const Backend& backend, const Scene& scene,
+                                           const View& view);
 
 /// render_scene() of a scene with reflections, keeping its secondary rays.
 SecondaryRays capture_secondary_rays(const Backend& backend, const Scene& scene,

@@ -69,7 +69,6 @@ const BadInput kBadInputs[] = {
     {{"--scene", ""}, "--scene"},
     {{"--scene", "balls", "--spp", "4"}, "--spp"},
     {{"--scene", "balls", "-o", "b.pgm"}, ".pgm"},
-    {{"--scene", "balls", "--count"}, "--count"},
     {{"--scene", "balls", "--heatmap", "nodes"}, "--heatmap"},
     {{"--scene", "balls", "--level", "6", "--backend", "bruteforce"}, "--level"},
 };
@@ -123,7 +122,7 @@ TEST_F(CliTest, ThreadsReportedAreThoseThatRan) {
 // picture, and the rays by kind in the summary and the JSON.
 TEST_F(CliTest, BallsSceneRendersColourAndCountsRaysByKind) {
     const CliRun run = run_cli(dir_, {"render", "--scene", "balls", "--level", "3", "--size",
-                                      "40x24", "-o", "b.png", "--stats", "s.json"});
+                                      "40x24", "-o", "b.png", "--stats", "s.json", "--count"});
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_NE(run.out.find("scene balls"), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("reflected"), std::string::npos) << run.out;
@@ -140,6 +139,9 @@ TEST_F(CliTest, BallsSceneRendersColourAndCountsRaysByKind) {
     EXPECT_EQ(stats["primary_rays"], 41 * 25);
     EXPECT_GT(rays["reflected"].get<std::uint64_t>(), 0u);
     EXPECT_EQ(rays["by_depth"].size(), 5u);
+    // --count walks exactly the rays the render traced: eye, reflected and shadow.
+    EXPECT_EQ(stats["counts"]["rays"], stats["rays"]);
+    EXPECT_GT(stats["counts"]["nodes_per_ray"].get<double>(), 0);
     EXPECT_EQ(stats["rays"].get<std::uint64_t>(), rays["eye"].get<std::uint64_t>() +
                                                       rays["reflected"].get<std::uint64_t>() +
                                                       rays["shadow"].get<std::uint64_t>());
