@@ -151,6 +151,7 @@ struct CornerTracer {
 };
 
 RenderResult render_corners(const Backend& backend, const Scene& scene, const View& view,
+                            const RenderProgress& progress,
                             std::vector<SecondaryRays>* tiles = nullptr) {
     RenderResult result{Image(view.width, view.height, 3), {}};
     const CornerCamera camera(scene.view, view.width, view.height);
@@ -163,6 +164,10 @@ RenderResult render_corners(const Backend& backend, const Scene& scene, const Vi
     const int tile_rows = (rows + kTileSize - 1) / kTileSize,
               tile_columns = (columns + kTileSize - 1) / kTileSize;
     if (tiles) tiles->resize(static_cast<std::size_t>(tile_rows) * tile_columns);
+    // Progress in pixels, as the 2005 renderer reports it: the share of corners traced.
+    const std::uint64_t pixels = static_cast<std::uint64_t>(view.width) * view.height,
+                        corners = static_cast<std::uint64_t>(rows) * columns;
+    std::atomic<std::uint64_t> corners_done{0};
     tbb::parallel_for(
         tbb::blocked_range2d<int>(0, tile_rows, 0, tile_columns),
         [&](const tbb::blocked_range2d<int>& range) {
@@ -173,8 +178,12 @@ RenderResult render_corners(const Backend& backend, const Scene& scene, const Vi
                         tiles ? &(*tiles)[static_cast<std::size_t>(ti) * tile_columns + tj]
                               : nullptr;
                     const int r0 = ti * kTileSize, c0 = tj * kTileSize;
-                    tracer.trace(r0, std::min(rows, r0 + kTileSize), c0,
-                                 std::min(columns, c0 + kTileSize));
+                    const int r1 = std::min(rows, r0 + kTileSize),
+                              c1 = std::min(columns, c0 + kTileSize);
+                    tracer.trace(r0, r1, c0, c1);
+                    const std::uint64_t done = corners_done +=
+                        static_cast<std::uint64_t>((r1 - r0) * (c1 - c0));
+                    if (progress) progress(done * pixels / corners, pixels);
                 }
         });
     // Each pixel the mean of its four corners, in a fixed order.
@@ -241,7 +250,7 @@ std::optional<TraversalCounts> count_scene(const Backend& backend, const Scene& 
 SecondaryRays capture_secondary_rays(const Backend& backend, const Scene& scene,
                                      const View& view) {
     std::vector<SecondaryRays> tiles;
-    render_corners(backend, scene, view, &tiles);
+    render_corners(backend, scene, view, {}, &tiles);
     SecondaryRays all;
     for (const SecondaryRays& t : tiles) {
         all.reflected.insert(all.reflected.end(), t.reflected.begin(), t.reflected.end());
@@ -253,12 +262,7 @@ SecondaryRays capture_secondary_rays(const Backend& backend, const Scene& scene,
 RenderResult render_scene(const Backend& backend, const Scene& scene, const View& view,
                           const RenderProgress& progress) {
     if (!scene.corner_rays) return render(backend, view, progress);
-    RenderResult result = render_corners(backend, scene, view);
-    if (progress) {
-        const std::uint64_t total = static_cast<std::uint64_t>(view.width) * view.height;
-        progress(total, total);
-    }
-    return result;
+    return render_corners(backend, scene, view, progress);
 }
 
 }  // namespace sphereflake
