@@ -1,6 +1,5 @@
 #include "cli/options.h"
 
-#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <optional>
@@ -10,6 +9,7 @@
 #include "cli/format.h"
 #include "core/decimal.h"
 #include "core/flake.h"
+#include "core/image_io.h"
 
 namespace sphereflake::cli {
 namespace {
@@ -203,13 +203,7 @@ void finish_render_options(RenderOptions& o) {
                 o.output + "'");
     }
     if (o.output.empty()) o.output = "flake.png";
-    const auto ends_with_pgm = [](const std::string& path) {
-        if (path.size() < 4) return false;
-        std::string ext = path.substr(path.size() - 4);
-        for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        return ext == ".pgm";
-    };
-    if (scene.corner_rays && ends_with_pgm(o.output))
+    if (scene.corner_rays && lowercase_extension(o.output) == ".pgm")
         throw UsageError("-o: a .pgm file is grey and the " + o.scene +
                          " scene's picture is in colour; use .png, .ppm, .tif or .exr");
     // The walk's work exists only where the backend counts it (not in Embree).

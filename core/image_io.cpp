@@ -23,12 +23,16 @@ namespace fs = std::filesystem;
 constexpr std::array<std::string_view, 6> kExtensions = {".png", ".pgm",  ".ppm",
                                                          ".tif", ".tiff", ".exr"};
 
+}  // namespace
+
 std::string lowercase_extension(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return ext;
 }
+
+namespace {
 
 /// Writes `image` in the format `target`'s extension names into the file `temporary`; throws
 /// the library's reason.

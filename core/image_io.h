@@ -20,6 +20,9 @@ struct ImageFileError : std::runtime_error {
 /// ".png, .pgm, .ppm, .tif, .tiff, .exr": what write_image accepts.
 std::string image_extensions();
 
+/// `path`'s extension with its dot, lowercased (".png"), or "" where it has none.
+std::string lowercase_extension(const std::string& path);
+
 /// True when `path` ends in one of image_extensions() (case-insensitive).
 bool has_image_extension(const std::string& path);
 

@@ -117,7 +117,8 @@ struct CornerTracer {
         const glm::dvec3 r = reflect(ray.direction, n);
         const double intensity = scene->light_intensity;
         colours[path.corner] += path.weight * (s.colour * (s.kd * intensity));
-        // Shadow rays leave a sphere as the backend's rule says, the floor from its point.
+        // Shadow and reflection rays leave a sphere as the backend's rule says, the floor from
+        // its point.
         const Ray from = on_floor ? Ray{p, n, 0.0, kInfinity, kNoSphere}
                                   : leaving_ray(p, n, hit.sphere, rule);
         for (std::size_t li = 0; li < scene->lights.size(); ++li) {
@@ -134,7 +135,7 @@ struct CornerTracer {
             t.light.push_back(path.weight * light_term(s, intensity, n_dot_l, dot(r, l)));
         }
         if (s.ks > 0 && depth < scene->max_depth) {
-            Ray reflected = leaving_ray(p, n, hit.sphere, rule);
+            Ray reflected = from;
             reflected.direction = r;
             next_rays.push_back(reflected);
             next_paths.push_back({path.corner, path.weight * s.ks});

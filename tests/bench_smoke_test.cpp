@@ -16,15 +16,20 @@
 namespace sphereflake {
 namespace {
 
+/// Runs sphereflake_bench with `args`, its JSON into `dir`/bench.json and its log into
+/// `dir`/log; returns the JSON, or fails the test with the log.
+nlohmann::json run_bench(const std::string& args, const std::filesystem::path& dir) {
+    const std::string command = std::string(SPHEREFLAKE_BENCH) + " " + args +
+                                " --benchmark_out=" + (dir / "bench.json").string() +
+                                " --benchmark_out_format=json > " + (dir / "log").string();
+    EXPECT_EQ(std::system(command.c_str()), 0) << test::read_text(dir / "log");
+    return nlohmann::json::parse(test::read_text(dir / "bench.json"));
+}
+
 TEST(BenchSmoke, EveryBackendAppearsWithItsCounters) {
     const std::filesystem::path dir = test::make_temp_dir();
-    const std::string command = std::string(SPHEREFLAKE_BENCH) +
-                                " --benchmark_filter=level:3 --benchmark_min_time=0.01"
-                                " --image=32 --benchmark_out=" +
-                                (dir / "bench.json").string() +
-                                " --benchmark_out_format=json > " + (dir / "log").string();
-    ASSERT_EQ(std::system(command.c_str()), 0) << test::read_text(dir / "log");
-    const auto report = nlohmann::json::parse(test::read_text(dir / "bench.json"));
+    const auto report =
+        run_bench("--benchmark_filter=level:3 --benchmark_min_time=0.01 --image=32", dir);
     for (const BackendInfo& info : backend_registry()) {
         if (info.key.rfind("bruteforce", 0) == 0) continue;
         const std::string build = "BM_Build/" + info.key + "/level:3";
@@ -98,13 +103,9 @@ TEST(BenchSmoke, VariantsCoverEveryLayoutsIsaAndWalk) {
 // against skiparray's answers before they are timed (a disagreement would be an error row).
 TEST(BenchSmoke, BallsSceneRaySetsRunOnEveryBackend) {
     const std::filesystem::path dir = test::make_temp_dir();
-    const std::string command = std::string(SPHEREFLAKE_BENCH) +
-                                " --scene=balls --image=32 --benchmark_filter='level:6/rays:"
-                                "(reflect|lights)/workers:1' --benchmark_out=" +
-                                (dir / "bench.json").string() +
-                                " --benchmark_out_format=json > " + (dir / "log").string();
-    ASSERT_EQ(std::system(command.c_str()), 0) << test::read_text(dir / "log");
-    const auto report = nlohmann::json::parse(test::read_text(dir / "bench.json"));
+    const auto report = run_bench(
+        "--scene=balls --image=32 --benchmark_filter='level:6/rays:(reflect|lights)/workers:1'",
+        dir);
     std::size_t rows = 0;
     for (const auto& b : report["benchmarks"]) {
         if (b["run_type"] == "aggregate") continue;
