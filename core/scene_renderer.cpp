@@ -20,6 +20,11 @@ namespace {
 // samples. Measured against 16 x 16 (level 7, 1024^2, 3 runs each): flake-wide 0.50 ->
 // 0.454 s, embree-spheres 0.758 -> 0.726 s (docs/experiments.md).
 constexpr int kTileSize = 32;
+/// Eye rays are laid out 4 x 4 corners at a time, so that a group of 16 rays (one packet
+/// with AVX-512) holds neighbouring corners, and so do their reflections. Measured against
+/// row order (BM_Render, balls, levels 5 and 7): every backend 1-8% faster, the project's
+/// layouts the most (docs/experiments.md). The order of a corner's own sums is unchanged.
+constexpr int kBlock = 4;
 
 /// A ray still on its way, and what its answer is worth to the corner it started from.
 struct PathRay {
@@ -57,13 +62,15 @@ struct CornerTracer {
 
     void trace(int row0, int row1, int col0, int col1) {
         rays.clear(), paths.clear();
-        for (int i = row0; i < row1; ++i)
-            for (int j = col0; j < col1; ++j) {
-                const std::size_t corner = static_cast<std::size_t>(i) * columns + j;
-                colours[corner] = glm::dvec3(0.0);
-                rays.push_back(camera->corner_ray(i, j));
-                paths.push_back({corner, glm::dvec3(1.0)});
-            }
+        for (int bi = row0; bi < row1; bi += kBlock)
+            for (int bj = col0; bj < col1; bj += kBlock)
+                for (int i = bi; i < std::min(row1, bi + kBlock); ++i)
+                    for (int j = bj; j < std::min(col1, bj + kBlock); ++j) {
+                        const std::size_t corner = static_cast<std::size_t>(i) * columns + j;
+                        colours[corner] = glm::dvec3(0.0);
+                        rays.push_back(camera->corner_ray(i, j));
+                        paths.push_back({corner, glm::dvec3(1.0)});
+                    }
         const ShadowRule rule = backend->shadow_rule();
         for (int depth = 1; !rays.empty(); ++depth) {
             const auto d = static_cast<std::size_t>(depth);
