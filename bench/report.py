@@ -1,16 +1,23 @@
 #!/usr/bin/python3
-"""Runs sphereflake_bench (or reads a saved JSON of it) and writes docs/performance.md with
-its tables and plots.
+"""Runs sphereflake_bench (or reads a saved JSON of it) and writes a report of its tables and
+plots: performance.md, performance_throughput.png, performance_build.png, summary.md (the
+README's table) and the run's JSON, into --out-dir (default build/report). Only
+--update-docs writes docs/performance.md, its plots, README.md's summary and
+bench/results.json, the files the repository keeps.
 
-  /usr/bin/python3 bench/report.py                 # run the suite, then write the report
-  /usr/bin/python3 bench/report.py --levels 6 8 9  # only these levels
-  /usr/bin/python3 bench/report.py --json F.json   # write from a saved JSON of this script
+  /usr/bin/python3 bench/report.py                       # run levels 3-9, report to build/report
+  /usr/bin/python3 bench/report.py --levels 6 8 9        # only these levels
+  /usr/bin/python3 bench/report.py --filter 'BM_Trace/skiparray/level:3/' --image 64
+                                                         # one process with this filter
+  /usr/bin/python3 bench/report.py --json F.json         # from a saved JSON (of this script
+                                                         # or of sphereflake_bench)
+  /usr/bin/python3 bench/report.py --update-docs         # the reference run, into docs/
 
 A run is one sphereflake_bench process per level, with Google Benchmark's random
 interleaving of that level's repetitions (all of a level's scenes are held at once; every
-level at once would not fit in memory at level 9), merged into one JSON (bench/results.json).
-Everything the report says about the machine and the build comes from that JSON, never from
-the machine running this script.
+level at once would not fit in memory at level 9), merged into one JSON. Everything the
+report says about the machine and the build comes from that JSON, never from the machine
+running this script.
 
 It needs matplotlib (Debian: python3-matplotlib, which .ci/bootstrap installs for
 /usr/bin/python3) and checks for it before it starts.
@@ -26,6 +33,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 BENCH = os.path.join(ROOT, "build", "bin", "sphereflake_bench")
 DOCS = os.path.join(ROOT, "docs")
+DEFAULT_OUT_DIR = os.path.join(ROOT, "build", "report")
 EMBREE = ("embree-user", "embree-spheres")  # ratios are against the faster of the two
 KINDS = ("primary", "shadow", "random", "reflect", "lights")
 NAME = re.compile(r"BM_(?P<what>Build|Trace)/(?P<backend>[^/]+)/level:(?P<level>\d+)"
@@ -134,11 +142,12 @@ def ratio_text(mine, theirs, higher_is_better=True):
     return f"{r:.2f}{noise}"
 
 
-def plots(builds, traces, backends, levels, workers):
+def plots(builds, traces, backends, levels, workers, out_dir):
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, len(KINDS), figsize=(4.4 * len(KINDS), 4), sharey=True)
     for ax, kind in zip(axes, KINDS):
+        drawn = sorted({l for b in backends for l in levels if (b, l, kind, workers) in traces})
         for b in backends:
             xs = [l for l in levels if (b, l, kind, workers) in traces]
             ms = [traces[(b, l, kind, workers)] for l in xs]
@@ -148,13 +157,16 @@ def plots(builds, traces, backends, levels, workers):
                         yerr=[[m.median - m.low for m in ms], [m.high - m.median for m in ms]],
                         marker="o", capsize=3, label=b)
         ax.set_yscale("log")
-        ax.set_title(f"{kind} rays, {workers} worker threads")
+        ax.set_title(f"{kind} rays, {plural(workers, 'worker thread')}")
         ax.set_xlabel("level")
+        ax.set_xticks(drawn)  # levels are whole numbers: no 6.5
         ax.grid(True, which="both", alpha=0.3)
     axes[0].set_ylabel("Mrays/s (median, min-max)")
-    axes[0].legend(fontsize=8)
-    fig.tight_layout()
-    replace_file(os.path.join(DOCS, "performance_throughput.png"),
+    # One legend for every panel, below them, clear of the data.
+    handles, labels = axes[0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 9), fontsize=8)
+    fig.tight_layout(rect=(0, 0.1, 1, 1))
+    replace_file(os.path.join(out_dir, "performance_throughput.png"),
                  lambda path: fig.savefig(path, dpi=90))
 
     fig, ax = plt.subplots(figsize=(6, 4))
@@ -164,22 +176,50 @@ def plots(builds, traces, backends, levels, workers):
             ax.plot(xs, [builds[(b, l)][0].median for l in xs], marker="o", label=b)
     ax.set_yscale("log")
     ax.set_xlabel("level")
+    ax.set_xticks(levels)
     ax.set_ylabel("build seconds (median)")
     ax.set_title("build time")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1))  # beside the axes
     fig.tight_layout()
-    replace_file(os.path.join(DOCS, "performance_build.png"),
+    replace_file(os.path.join(out_dir, "performance_build.png"),
                  lambda path: fig.savefig(path, dpi=90))
 
 
-def describe_run(context, source):
-    c = context
-    loads = c.get("sphereflake_load_avg_by_level") or {"all": c.get("load_avg")}
-    load_text = "; ".join(f"level {l}: " + " ".join(f"{x:.2f}" for x in v)
-                          for l, v in loads.items() if v)
+def shown_path(path):
+    """`path` relative to the repository when it lies inside it, else absolute."""
+    inside = os.path.relpath(os.path.abspath(path), ROOT)
+    return os.path.abspath(path) if inside.startswith("..") else inside
+
+
+def plural(n, word):
+    return f"{n} {word}{'' if n == 1 else 's'}"
+
+
+def repetitions_text(report):
+    """What each kind of row repeated, from the rows themselves (a plain sphereflake_bench
+    JSON has no summary of it)."""
+    seen = {}
+    for row in report["benchmarks"]:
+        m = NAME.match(row["name"])
+        if m and row.get("run_type") != "aggregate":
+            seen.setdefault(m["what"], set()).add(int(row.get("repetitions", 1)))
+    return "; ".join(f"{what} rows {', '.join(str(r) for r in sorted(reps))}"
+                     for what, reps in sorted(seen.items())) or "none"
+
+
+def describe_run(report, source, command):
+    c = report.get("context", {})
+    by_level = c.get("sphereflake_load_avg_by_level")
+    if by_level:
+        load_text = "when each level's run started: " + "; ".join(
+            f"level {l}: " + " ".join(f"{x:.2f}" for x in v) for l, v in by_level.items() if v)
+    else:
+        load_text = "when the run started: " + " ".join(
+            f"{x:.2f}" for x in c.get("load_avg", [])) if c.get("load_avg") else "not recorded"
     lines = [
-        f"Generated by `/usr/bin/python3 bench/report.py` from {source}, a run of commit "
+        f"Generated by `/usr/bin/python3 bench/report.py{command}` from {source}, a run of "
+        "commit "
         f"`{c.get('sphereflake_commit', 'unknown')}` ({c.get('sphereflake_build_type', '?')} "
         f"build, {c.get('sphereflake_compiler', '?')}, Embree {c.get('embree_version', '?')}) "
         f"on `{c.get('host_name', '?')}`, {c.get('num_cpus', '?')} CPUs at "
@@ -192,11 +232,11 @@ def describe_run(context, source):
         "ray); reflect and lights = every reflection ray and every shadow ray toward the three "
         "lights of one render of the balls scene at the same side (levels 6, 8, 9 only). "
         "Every backend's answers were checked against skiparray's before it was timed.",
-        f"- Load average (1, 5, 15 min) when each level's run started: {load_text}. The "
+        f"- Load average (1, 5, 15 min) {load_text}. The "
         "machine is shared and noisy; every figure is the median of its repetitions with "
         "their min-max in brackets, and a ratio whose two min-max ranges overlap is marked "
         "within noise.",
-        f"- Repetitions: {', '.join(sorted(set(c.get('sphereflake_repetitions', ['?']))))}.",
+        f"- Repetitions: {repetitions_text(report)}.",
     ]
     if c.get("library_build_type") == "debug":
         lines.append("- Google Benchmark reports its library as a debug build (Debian 12's "
@@ -210,7 +250,7 @@ def describe_run(context, source):
     return lines
 
 
-def write(report, source):
+def write(report, source, out_dir, update_docs):
     builds, traces, extra = parse(report)
     if not builds and not traces:
         sys.exit("report.py: the JSON holds no sphereflake benchmark rows")
@@ -218,11 +258,11 @@ def write(report, source):
                       key=lambda b: (b.startswith("embree"), b))
     levels = sorted({l for _, l in builds} | {l for _, l, *_ in traces})
     all_workers = sorted({w for *_, w in traces}, reverse=True)
-    out = ["# Performance", ""] + describe_run(report.get("context", {}), source) + [
+    out = ["# Performance", ""] + describe_run(report, source, " --update-docs" if update_docs else "") + [
         "", "![Throughput against level](performance_throughput.png)", "",
         "![Build time against level](performance_build.png)", ""]
     for w in all_workers:
-        out += [f"## Mrays/s, {w} worker thread{'s' if w > 1 else ''}", "",
+        out += [f"## Mrays/s, {plural(w, 'worker thread')}", "",
                 "Ratios are to the faster of embree-user and embree-spheres at the same "
                 "level, ray kind and thread count (above 1: faster than Embree).", ""]
         rows = []
@@ -269,16 +309,23 @@ def write(report, source):
                          f"{bps:.1f}" if bps is not None else ""])
     out += [table(["level", "backend", "build s", "faster Embree / this", "bytes per sphere"],
                   rows), ""]
-    plots(builds, traces, backends, levels, all_workers[0] if all_workers else 1)
+    plots(builds, traces, backends, levels, all_workers[0] if all_workers else 1, out_dir)
+    summary = readme_summary(report, builds, traces, source)
 
-    def write_markdown(path):
-        with open(path, "w") as f:
-            f.write("\n".join(out))
+    def write_text(text):
+        def write_to(path):
+            with open(path, "w") as f:
+                f.write(text)
+        return write_to
 
-    replace_file(os.path.join(DOCS, "performance.md"), write_markdown)
-    update_readme(readme_summary(report, builds, traces, source))
-    print(f"wrote docs/performance.md, its plots and README's summary ({len(builds)} builds, "
-          f"{len(traces)} traces)")
+    replace_file(os.path.join(out_dir, "performance.md"), write_text("\n".join(out)))
+    if update_docs:
+        update_readme(summary)
+        where = "docs/performance.md, its plots and README's summary"
+    else:
+        replace_file(os.path.join(out_dir, "summary.md"), write_text(summary + "\n"))
+        where = f"{shown_path(out_dir)}/: performance.md, its plots and summary.md"
+    print(f"wrote {where} ({len(builds)} builds, {len(traces)} traces)")
 
 
 README = os.path.join(ROOT, "README.md")
@@ -295,7 +342,8 @@ def readme_summary(report, builds, traces, source):
              f"From {source} (commit `{c.get('sphereflake_commit', '?')}`, "
              f"{c.get('date', '?')}, `{c.get('host_name', '?')}`, {c.get('num_cpus', '?')} "
              f"CPUs), the run [docs/performance.md](docs/performance.md) shows in full: "
-             f"median Mrays/s on {w} threads, and in brackets the ratio to the faster Embree "
+             f"median Mrays/s on {plural(w, 'thread')}, and in brackets the ratio to the "
+             "faster Embree "
              "backend of the same run (above 1: faster than Embree; `~` within noise).", "",
              "| level | backend | build s | bytes/sphere | " + " | ".join(KINDS) + " |",
              "|---|---|---|---|" + "---|" * len(KINDS)]
@@ -335,15 +383,18 @@ def update_readme(text):
     replace_file(README, write_readme)
 
 
-def run_suite(levels, image, out):
-    """One process per level, its repetitions randomly interleaved; one merged JSON."""
-    if not os.path.exists(BENCH):
-        sys.exit(f"report.py: {BENCH} is missing; build it first "
-                 "(cmake --build build --target sphereflake_bench, or bash .ci/bootstrap test)")
+def run_suite(bench, levels, image, bench_filter, out):
+    """One process per level (or one with `bench_filter`), its repetitions randomly
+    interleaved; one merged JSON."""
+    if not os.path.exists(bench):
+        sys.exit(f"report.py: {bench} is missing; build it first "
+                 "(cmake --build build --target sphereflake_bench, or bash .ci/bootstrap test)"
+                 ", or name it with --bench")
     merged = None
-    for level in levels:
+    for level in levels if bench_filter is None else ["filter"]:
         part = f"{out}.level{level}.tmp"
-        command = [BENCH, f"--benchmark_filter=/level:{level}/",
+        wanted = bench_filter if bench_filter is not None else f"/level:{level}/"
+        command = [bench, f"--benchmark_filter={wanted}",
                    "--benchmark_enable_random_interleaving=true",
                    f"--benchmark_out={part}", "--benchmark_out_format=json"]
         if image:
@@ -351,21 +402,20 @@ def run_suite(levels, image, out):
         print("report.py: " + " ".join(command), flush=True)
         status = subprocess.run(command).returncode
         if status != 0:
-            sys.exit(f"report.py: sphereflake_bench failed at level {level} (exit {status})")
+            sys.exit(f"report.py: sphereflake_bench failed ({' '.join(command)}: exit "
+                     f"{status})")
         with open(part) as f:
             run = json.load(f)
         os.remove(part)
         if merged is None:
             merged = run
-            merged["context"]["sphereflake_load_avg_by_level"] = {}
-            merged["context"]["sphereflake_repetitions"] = []
+            if bench_filter is None:
+                merged["context"]["sphereflake_load_avg_by_level"] = {}
         else:
             merged["benchmarks"] += run["benchmarks"]
-        merged["context"]["sphereflake_load_avg_by_level"][str(level)] = run["context"].get(
-            "load_avg")
-        merged["context"]["sphereflake_repetitions"] += sorted(
-            {f"{m.group(1)} {m.group(2)}" for b in run["benchmarks"]
-             if (m := re.match(r"BM_(Build|Trace)/.*?/repeats:(\d+)", b["name"]))})
+        if bench_filter is None:
+            merged["context"]["sphereflake_load_avg_by_level"][str(level)] = run[
+                "context"].get("load_avg")
 
     def write_json(path):
         with open(path, "w") as f:
@@ -378,18 +428,39 @@ def run_suite(levels, image, out):
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--json", help="a saved JSON of this script (or of sphereflake_bench)")
-    parser.add_argument("--out", default=os.path.join(HERE, "results.json"),
-                        help="where a new run saves its JSON (default bench/results.json)")
+    parser.add_argument("--json", help="report this saved JSON (of this script or of "
+                        "sphereflake_bench) instead of running the suite")
+    parser.add_argument("--bench", default=BENCH,
+                        help="the sphereflake_bench to run (default build/bin/sphereflake_bench)")
     parser.add_argument("--levels", type=int, nargs="+", default=list(range(3, 10)),
-                        help="levels to run (default 3 to 9)")
+                        help="levels to run, one process each (default 3 to 9)")
+    parser.add_argument("--filter", dest="bench_filter",
+                        help="one process with this --benchmark_filter instead of one per level")
     parser.add_argument("--image", type=int, help="sphereflake_bench --image=N")
+    parser.add_argument("--out-dir", help="where the report goes (default build/report)")
+    parser.add_argument("--out", help="where a new run saves its JSON (default "
+                        "OUT_DIR/results.json; bench/results.json with --update-docs)")
+    parser.add_argument("--update-docs", action="store_true",
+                        help="write docs/performance.md, its plots, README.md's summary and "
+                        "bench/results.json (the reference run) instead of OUT_DIR")
     args = parser.parse_args()
+    if args.update_docs and args.out_dir:
+        parser.error("--out-dir and --update-docs name two places for one report; give one")
+    out_dir = DOCS if args.update_docs else os.path.abspath(args.out_dir or DEFAULT_OUT_DIR)
+    out = args.out or (os.path.join(HERE, "results.json") if args.update_docs
+                       else os.path.join(out_dir, "results.json"))
     require_matplotlib()
-    source = args.json or run_suite(args.levels, args.image, args.out)
-    with open(source) as f:
-        report = json.load(f)
-    write(report, f"`{os.path.relpath(source, ROOT)}`")
+    os.makedirs(out_dir, exist_ok=True)
+    source = args.json or run_suite(args.bench, args.levels, args.image, args.bench_filter,
+                                    out)
+    try:
+        with open(source) as f:
+            report = json.load(f)
+    except (OSError, ValueError) as e:
+        sys.exit(f"report.py: cannot read '{source}': {e}")
+    if not isinstance(report, dict) or not isinstance(report.get("benchmarks"), list):
+        sys.exit(f"report.py: '{source}' is not a sphereflake_bench JSON (no 'benchmarks' list)")
+    write(report, f"`{shown_path(source)}`", out_dir, args.update_docs)
 
 
 if __name__ == "__main__":

@@ -6,7 +6,9 @@
 // (`workers`, not `threads`: Google Benchmark's own /threads:N means N copies of the
 // benchmark body, which this is not; its JSON says threads 1 for every row.)
 // Every benchmark runs repetitions (kTraceRepetitions; builds fewer at the deepest levels,
-// where one takes up to a minute) with min and max added to Google Benchmark's aggregates.
+// where one takes up to a minute) with min and max added to Google Benchmark's aggregates;
+// --benchmark_repetitions and --benchmark_min_time replace those defaults when given. A
+// filter that matches nothing is an error (exit 2).
 // bench/report.py runs one level per process with random interleaving, so that a slow
 // spell of the machine falls on every backend of the level alike.
 //
@@ -221,6 +223,32 @@ benchmark::internal::Benchmark* with_spread(benchmark::internal::Benchmark* b) {
         });
 }
 
+/// Whether --benchmark_min_time and --benchmark_repetitions were given: the suite's own
+/// defaults (below) apply only where they were not, since a benchmark's own MinTime(),
+/// Iterations() and Repetitions() override the flags.
+struct TimingFlags {
+    bool min_time = false, repetitions = false;
+};
+TimingFlags g_timing;
+
+/// A trace or render: at least 0.1 s per repetition, 5 repetitions (the spread comes from
+/// the repetitions, and small levels do not take minutes), unless the flags say otherwise.
+benchmark::internal::Benchmark* timed_run(benchmark::internal::Benchmark* b) {
+    with_spread(b)->Unit(benchmark::kMillisecond)->UseRealTime();
+    if (!g_timing.min_time) b->MinTime(0.1);
+    if (!g_timing.repetitions) b->Repetitions(kTraceRepetitions);
+    return b;
+}
+
+/// A build: 3 iterations (1 from level 8: a level-9 Embree build takes 30 s) and fewer
+/// repetitions at the deepest levels, unless the flags say otherwise.
+benchmark::internal::Benchmark* build_run(benchmark::internal::Benchmark* b, int level) {
+    with_spread(b)->Unit(benchmark::kMillisecond)->UseRealTime();
+    if (!g_timing.min_time) b->Iterations(level >= 8 ? 1 : 3);
+    if (!g_timing.repetitions) b->Repetitions(build_repetitions(level));
+    return b;
+}
+
 /// --variants: also every layout's variants the registry lists (BackendInfo::variant_options:
 /// each narrower ISA this CPU runs, each walk forced), one option at a time (the rows
 /// docs/performance.md compares walks and ISAs with). Off by default:
@@ -258,12 +286,9 @@ void register_benchmarks() {
                 !scene_taken(false))
                 continue;
             const std::string tag = key + "/level:" + std::to_string(level);
-            with_spread(benchmark::RegisterBenchmark(("BM_Build/" + tag).c_str(),
-                                                     build_benchmark, key, level))
-                ->Unit(benchmark::kMillisecond)
-                ->UseRealTime()
-                ->Iterations(level >= 8 ? 1 : 3)  // a level-9 Embree build takes 30 s
-                ->Repetitions(build_repetitions(level));
+            build_run(benchmark::RegisterBenchmark(("BM_Build/" + tag).c_str(), build_benchmark,
+                                                   key, level),
+                      level);
         }
         for (const std::string& key : bench_specs()) {
             const BackendInfo& info = *find_backend(key);
@@ -273,30 +298,19 @@ void register_benchmarks() {
                 for (int threads : thread_counts) {
                     if (on_balls(kind) && level != 6 && level != 8 && level != 9) continue;
                     if (!scene_taken(on_balls(kind))) continue;
-                    with_spread(
-                        benchmark::RegisterBenchmark(
-                            ("BM_Trace/" + key + "/level:" + std::to_string(level) +
-                             "/rays:" + to_string(kind) + "/workers:" + std::to_string(threads))
-                                .c_str(),
-                            trace_benchmark, key, level, kind, threads))
-                        ->Unit(benchmark::kMillisecond)
-                        ->UseRealTime()
-                        // 5 repetitions of at least 0.1 s: the spread comes from the
-                        // repetitions, and small levels do not take minutes.
-                        ->MinTime(0.1)
-                        ->Repetitions(kTraceRepetitions);
+                    timed_run(benchmark::RegisterBenchmark(
+                        ("BM_Trace/" + key + "/level:" + std::to_string(level) +
+                         "/rays:" + to_string(kind) + "/workers:" + std::to_string(threads))
+                            .c_str(),
+                        trace_benchmark, key, level, kind, threads));
                 }
             if ((level == 5 || level == 7 || level == 9) && scene_taken(true))
                 for (int threads : thread_counts)
-                    with_spread(benchmark::RegisterBenchmark(
-                                    ("BM_Render/" + key + "/level:" + std::to_string(level) +
-                                     "/scene:balls/workers:" + std::to_string(threads))
-                                        .c_str(),
-                                    render_benchmark, key, level, threads))
-                        ->Unit(benchmark::kMillisecond)
-                        ->UseRealTime()
-                        ->MinTime(0.1)
-                        ->Repetitions(kTraceRepetitions);
+                    timed_run(benchmark::RegisterBenchmark(
+                        ("BM_Render/" + key + "/level:" + std::to_string(level) +
+                         "/scene:balls/workers:" + std::to_string(threads))
+                            .c_str(),
+                        render_benchmark, key, level, threads));
         }
     }
 }
@@ -310,6 +324,7 @@ int main(int argc, char** argv) {
     // Our one flag, taken out before Google Benchmark reads the rest.
     int kept = 1;
     bool listing = false;
+    std::string filter = ".";  // Google Benchmark's default
     for (int i = 1; i < argc; ++i) {
         const std::string_view arg = argv[i];
         if (arg.rfind("--image=", 0) == 0) {
@@ -353,6 +368,9 @@ int main(int argc, char** argv) {
                 sb::kMinImage, sb::kMaxImage);
         listing |= arg.rfind("--benchmark_list_tests", 0) == 0 &&
                    arg != "--benchmark_list_tests=false";
+        sb::g_timing.min_time |= arg.rfind("--benchmark_min_time", 0) == 0;
+        sb::g_timing.repetitions |= arg.rfind("--benchmark_repetitions", 0) == 0;
+        if (arg.rfind("--benchmark_filter=", 0) == 0) filter = std::string(arg.substr(19));
         argv[kept++] = argv[i];
     }
     argc = kept;
@@ -361,7 +379,14 @@ int main(int argc, char** argv) {
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
     sb::add_run_context(sb::g_image, sb::bench_specs());
     if (!listing) sb::warm_up();
-    benchmark::RunSpecifiedBenchmarks();
+    const std::size_t matched = benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
+    if (matched == 0) {
+        std::fprintf(stderr,
+                     "sphereflake_bench: --benchmark_filter '%s' matches no benchmark (list "
+                     "them with --benchmark_list_tests)\n",
+                     filter.c_str());
+        return 2;
+    }
     return sphereflake::bench::g_failed ? 1 : 0;
 }

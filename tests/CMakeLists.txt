@@ -58,3 +58,10 @@ foreach(isa sse2 avx2)
         COMMAND ${CMAKE_COMMAND} -DISA=${isa} "-DOBJECTS=${objects}"
             -DOBJDUMP=${CMAKE_OBJDUMP} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_isa_objects.cmake)
 endforeach()
+
+# The README's two-commit comparison in a scratch clone (bench/report.py touches no tracked
+# file unless told to).
+add_test(NAME Readme.TwoCommitComparisonRunsAsWritten
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/readme_two_commits.sh
+        ${PROJECT_SOURCE_DIR} $<TARGET_FILE:sphereflake_bench>)
+set_tests_properties(Readme.TwoCommitComparisonRunsAsWritten PROPERTIES SKIP_RETURN_CODE 77)

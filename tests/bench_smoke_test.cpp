@@ -121,6 +121,39 @@ TEST(BenchSmoke, BallsSceneRaySetsRunOnEveryBackend) {
     std::filesystem::remove_all(dir);
 }
 
+// --benchmark_repetitions and --benchmark_min_time replace the suite's own defaults (5
+// repetitions of at least 0.1 s), which would otherwise override them.
+TEST(BenchSmoke, TimingFlagsReplaceTheSuitesDefaults) {
+    const std::filesystem::path dir = test::make_temp_dir();
+    const auto report = run_bench(
+        "--image=32 --benchmark_filter='BM_Trace/skiparray/level:3/rays:random/workers:1/' "
+        "--benchmark_repetitions=2 --benchmark_min_time=0.01",
+        dir);
+    int runs = 0;
+    for (const auto& b : report["benchmarks"]) {
+        const std::string name = b["name"];
+        EXPECT_EQ(name.find("repeats:"), std::string::npos) << name;
+        EXPECT_EQ(name.find("min_time:"), std::string::npos) << name;
+        EXPECT_EQ(b["repetitions"], 2) << name;
+        runs += b["run_type"] == "iteration";
+    }
+    EXPECT_EQ(runs, 2);
+    std::filesystem::remove_all(dir);
+}
+
+TEST(BenchSmoke, AFilterThatMatchesNothingIsAnError) {
+    const std::filesystem::path dir = test::make_temp_dir();
+    const std::string command = std::string(SPHEREFLAKE_BENCH) +
+                                " --benchmark_filter=no_such_row > /dev/null 2> " +
+                                (dir / "err").string();
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2);
+    EXPECT_NE(test::read_text(dir / "err").find("'no_such_row' matches no benchmark"),
+              std::string::npos);
+    std::filesystem::remove_all(dir);
+}
+
 TEST(BenchSmoke, ImageSideIsParsedStrictly) {
     for (const char* bad : {"64abc", "", "-64", "7", "8193", "1e3"}) {
         const std::string command = std::string(SPHEREFLAKE_BENCH) + " --image=" + bad +
