@@ -163,8 +163,13 @@ def plots(builds, traces, backends, levels, workers, out_dir):
         ax.grid(True, which="both", alpha=0.3)
     axes[0].set_ylabel("Mrays/s (median, min-max)")
     # One legend for every panel, below them, clear of the data.
-    handles, labels = axes[0].get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", ncol=min(len(labels), 9), fontsize=8)
+    legend = {}
+    for ax in axes:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            legend.setdefault(label, handle)
+    if legend:
+        fig.legend(legend.values(), legend.keys(), loc="lower center",
+                   ncol=min(len(legend), 9), fontsize=8)
     fig.tight_layout(rect=(0, 0.1, 1, 1))
     replace_file(os.path.join(out_dir, "performance_throughput.png"),
                  lambda path: fig.savefig(path, dpi=90))
