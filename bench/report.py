@@ -185,7 +185,8 @@ def plots(builds, traces, backends, levels, workers, out_dir):
     ax.set_ylabel("build seconds (median)")
     ax.set_title("build time")
     ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1))  # beside the axes
+    if ax.get_legend_handles_labels()[1]:
+        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1))  # beside the axes
     fig.tight_layout()
     replace_file(os.path.join(out_dir, "performance_build.png"),
                  lambda path: fig.savefig(path, dpi=90))

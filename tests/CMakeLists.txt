@@ -65,3 +65,6 @@ add_test(NAME Readme.TwoCommitComparisonRunsAsWritten
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/readme_two_commits.sh
         ${PROJECT_SOURCE_DIR} $<TARGET_FILE:sphereflake_bench>)
 set_tests_properties(Readme.TwoCommitComparisonRunsAsWritten PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME Report.PlainBenchJsonIsReportedOrRefused
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report_plain_json.sh
+        ${PROJECT_SOURCE_DIR} $<TARGET_FILE:sphereflake_bench>)
