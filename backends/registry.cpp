@@ -177,6 +177,17 @@ std::unique_ptr<Backend> create_backend(std::string_view spec) {
     return info->create(split_spec(spec).second);
 }
 
+std::string level_refusal(std::string_view spec, int level) {
+    std::string error = level_error(*find_backend(spec), spec, level);
+    if (error.empty()) return error;
+    std::string takers;
+    for (const BackendInfo& info : backend_registry())
+        if (level <= info.max_level) takers += (takers.empty() ? "" : ", ") + info.key;
+    return error + (takers.empty()
+                        ? "; no backend takes level " + std::to_string(level)
+                        : "; level " + std::to_string(level) + " is taken by: " + takers);
+}
+
 std::string check_backend_spec(std::string_view spec) {
     try {
         create_backend(spec);  // unbuilt backends allocate nothing

@@ -24,6 +24,10 @@ std::unique_ptr<Backend> create_backend(std::string_view spec);
 /// backend is built.
 std::string check_backend_spec(std::string_view spec);
 
+/// level_error() for `spec` at `level`, naming the backends that do take the level (or
+/// saying that none does); "" when `spec` takes it.
+std::string level_refusal(std::string_view spec, int level);
+
 /// "key:isa=sse2,walk=single", ...: a spec for every combination of `info`'s variant options
 /// (each compiled variant this CPU runs), none for a backend with one variant.
 std::vector<std::string> variant_specs(const BackendInfo& info);

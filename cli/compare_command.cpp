@@ -38,7 +38,7 @@ std::string file_stem(const std::string& spec) {
 void check_spec(const std::string& flag, const std::string& spec, int level) {
     if (const std::string error = check_backend_spec(spec); !error.empty())
         throw UsageError(flag + ": " + error);
-    if (const std::string error = level_error(*find_backend(spec), spec, level); !error.empty())
+    if (const std::string error = level_refusal(spec, level); !error.empty())
         throw UsageError(flag + ": " + error);
 }
 
@@ -123,22 +123,31 @@ void print_tolerance_line(const CompareOptions& o, const std::vector<Row>& rows)
     std::printf("%s\n", line.c_str());
 }
 
-void print_table(const std::vector<Row>& rows) {
-    // The first column as wide as the longest spec, so that long option lists stay aligned.
+/// The first column as wide as the longest spec, so that long option lists stay aligned.
+int backend_column_width(const std::vector<Row>& rows) {
     int width = 7;
     for (const Row& r : rows) width = std::max(width, static_cast<int>(r.backend.size()));
+    return width;
+}
+
+void print_header(int width) {
     std::printf("%-*s %8s %8s %8s %8s %6s %10s %8s %8s %6s %12s %s\n", width, "backend",
                 "build s", "render s", "Mrays/s", "MiB", "B/sph", "differing", "% over T",
                 "max diff", "PSNR", "tolerance", "result");
-    for (const Row& r : rows)
-        std::printf("%-*s %8.3f %8.3f %8.2f %8.1f %6.1f %10llu %8.4f %8.4f %6s %12s %s\n",
-                    width, r.backend.c_str(), r.build.build_seconds, r.render.render_seconds,
-                    r.render.mrays_per_second(), double(r.build.memory_bytes) / (1 << 20),
-                    double(r.build.memory_bytes) / double(r.build.sphere_count),
-                    static_cast<unsigned long long>(r.difference.differing),
-                    r.difference.failing_percent(), r.difference.max_difference,
-                    format_psnr(r.difference.psnr).c_str(), tolerance_text(r.tolerance).c_str(),
-                    verdict_name(r.verdict));
+}
+
+/// One row as soon as its backend is compared, flushed, so that a pipe sees the table
+/// grow (a level-9 run takes seconds per backend).
+void print_row(int width, const Row& r) {
+    std::printf("%-*s %8.3f %8.3f %8.2f %8.1f %6.1f %10llu %8.4f %8.4f %6s %12s %s\n", width,
+                r.backend.c_str(), r.build.build_seconds, r.render.render_seconds,
+                r.render.mrays_per_second(), double(r.build.memory_bytes) / (1 << 20),
+                double(r.build.memory_bytes) / double(r.build.sphere_count),
+                static_cast<unsigned long long>(r.difference.differing),
+                r.difference.failing_percent(), r.difference.max_difference,
+                format_psnr(r.difference.psnr).c_str(), tolerance_text(r.tolerance).c_str(),
+                verdict_name(r.verdict));
+    std::fflush(stdout);
 }
 
 nlohmann::ordered_json table_json(const CompareOptions& o, const std::vector<Row>& rows) {
@@ -307,6 +316,12 @@ int run_compare(CompareOptions& o) {
     TerminalProgress progress;
     Image reference;
     bool all_within = true;
+    const int width = backend_column_width(rows);
+    if (!o.quiet) {
+        print_tolerance_line(o, rows);
+        print_header(width);
+        std::fflush(stdout);
+    }
     for (std::size_t i = 0; i < rows.size(); ++i) {
         Row& row = rows[i];
         const Image image =
@@ -320,16 +335,16 @@ int run_compare(CompareOptions& o) {
             write_difference_pictures(files, reference, image, row.difference_png,
                                       row.difference_exr);
         all_within = all_within && row.verdict != Verdict::kFail;
+        if (!o.quiet) {
+            progress.clear();
+            print_row(width, row);
+        }
     }
     write_heatmaps(files, rows);
     progress.clear();
     if (!o.json_path.empty()) files.write_text(o.json_path, table_json(o, rows).dump(2) + "\n");
     files.commit();
-    if (!o.quiet) {
-        print_tolerance_line(o, rows);
-        print_table(rows);
-        if (!o.heatmap.empty()) print_heatmap_gaps(o, rows);
-    }
+    if (!o.quiet && !o.heatmap.empty()) print_heatmap_gaps(o, rows);
     return all_within ? kExitOk : kExitDifferent;
 }
 

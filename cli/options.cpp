@@ -184,8 +184,7 @@ void add_tolerance_options(CLI::App& command, Tolerance& t) {
 
 void finish_render_options(RenderOptions& o) {
     const Scene& scene = apply_scene(o);
-    const BackendInfo* backend = find_backend(o.backend);
-    if (const std::string error = level_error(*backend, o.backend, o.level); !error.empty())
+    if (const std::string error = level_refusal(o.backend, o.level); !error.empty())
         throw UsageError("--level: " + error);
     if (scene.corner_rays && !o.heatmap.empty())
         throw UsageError(

@@ -94,6 +94,38 @@ TEST_F(CompareCli, CompareAtALevelOnlyOneBackendTakes) {
     EXPECT_EQ(past.exit_code, 2);
     EXPECT_NE(past.err.find("no backend takes level 16"), std::string::npos) << past.err;
     EXPECT_NE(past.err.find("deepest any takes is 15"), std::string::npos) << past.err;
+    // A backend that cannot take the level is refused with the ones that can.
+    const test::CliRun wide = test::run_cli(dir_, {"render", "--level", "12", "-o", "a.png"});
+    EXPECT_EQ(wide.exit_code, 2);
+    EXPECT_NE(wide.err.find("'flake-wide' takes levels 1 to 11, got 12; level 12 is taken by: "
+                            "flake-procedural\n"),
+              std::string::npos)
+        << wide.err;
+    EXPECT_FALSE(fs::exists(dir_ / "a.png"));
+}
+
+// The table grows row by row: each backend's row reaches a pipe as soon as it is compared,
+// while the run's files (renamed into place after the last backend) are not there yet. The
+// second backend, bruteforce, takes about half a second here after the first row is out.
+TEST_F(CompareCli, CompareStreamsItsTableRowByRow) {
+    const std::string command = "cd '" + dir_.string() + "' && " + SPHEREFLAKE_CLI +
+                                " compare --level 5 --size 96 --spp 4 --backends "
+                                "skiparray,bruteforce --json t.json";
+    FILE* pipe = popen(command.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    char line[512];
+    bool saw_first_row = false;
+    while (std::fgets(line, sizeof line, pipe))
+        if (std::string(line).rfind("skiparray ", 0) == 0) {
+            saw_first_row = true;
+            EXPECT_FALSE(fs::exists(dir_ / "t.json")) << "the row came after the files";
+            break;
+        }
+    while (std::fgets(line, sizeof line, pipe)) {
+    }
+    EXPECT_EQ(pclose(pipe), 0);
+    EXPECT_TRUE(saw_first_row);
+    EXPECT_TRUE(fs::exists(dir_ / "t.json"));
 }
 
 TEST_F(CompareCli, CompareWritesPicturesTableAndJson) {
