@@ -11,6 +11,7 @@
 #include "backends/registry.h"
 #include "bench/bench_rays.h"
 #include "commit_stamp.h"
+#include "sphereflake_version.h"
 
 namespace sphereflake::bench {
 
@@ -37,6 +38,7 @@ std::string isa_or_own(const std::string& spec, const Backend& backend) {
 void add_run_context(int image_side, const std::vector<std::string>& specs) {
     const auto rays = [](std::uint64_t n) { return std::to_string(n); };
     const std::uint64_t pixels = std::uint64_t(image_side) * std::uint64_t(image_side);
+    benchmark::AddCustomContext("sphereflake_version", SPHEREFLAKE_VERSION);
     benchmark::AddCustomContext("sphereflake_commit", SPHEREFLAKE_COMMIT);
     benchmark::AddCustomContext("sphereflake_build_type", SPHEREFLAKE_BUILD_TYPE);
     benchmark::AddCustomContext("sphereflake_compiler", SPHEREFLAKE_COMPILER);

@@ -13,6 +13,7 @@
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "cli/format.h"
+#include "cli/json_identity.h"
 #include "cli/progress.h"
 #include "cli/render_job.h"
 #include "core/atomic_file.h"
@@ -74,6 +75,7 @@ std::vector<std::string> chosen_backends(const CompareOptions& o) {
 /// One backend's part of the run: its tolerance against the reference and its files.
 struct Row {
     std::string backend;
+    std::string isa;  ///< the instruction set its walk ran
     Tolerance tolerance;
     std::string tolerance_source;  ///< "options" or "registry"
     std::string picture, difference_png, difference_exr;
@@ -150,19 +152,23 @@ void print_row(int width, const Row& r) {
     std::fflush(stdout);
 }
 
-nlohmann::ordered_json table_json(const CompareOptions& o, const std::vector<Row>& rows) {
-    nlohmann::ordered_json out = {{"scene", o.render.scene},
-                                  {"level", o.render.level},
-                                  {"width", o.render.view.width},
-                                  {"height", o.render.view.height},
-                                  {"spp", o.render.view.spp},
-                                  {"fail", o.tolerance.fail},
-                                  {"fail_percent", o.tolerance.fail_percent},
-                                  {"reference", rows.front().backend},
-                                  {"backends", nlohmann::json::array()}};
+nlohmann::ordered_json table_json(const CompareOptions& o, int threads,
+                                  const std::vector<Row>& rows) {
+    nlohmann::ordered_json out = json_identity(kCompareSchema);
+    out.update(nlohmann::ordered_json{{"threads", threads},
+                                      {"scene", o.render.scene},
+                                      {"level", o.render.level},
+                                      {"width", o.render.view.width},
+                                      {"height", o.render.view.height},
+                                      {"spp", o.render.view.spp},
+                                      {"fail", o.tolerance.fail},
+                                      {"fail_percent", o.tolerance.fail_percent},
+                                      {"reference", rows.front().backend},
+                                      {"backends", nlohmann::json::array()}});
     for (const Row& r : rows)
         out["backends"].push_back({
             {"backend", r.backend},
+            {"isa", r.isa},
             {"build_seconds", r.build.build_seconds},
             {"render_seconds", r.render.render_seconds},
             {"mrays_per_second", r.render.mrays_per_second()},
@@ -219,6 +225,7 @@ Image render_row(const CompareOptions& o, Row& row, TerminalProgress& progress,
             : render_scene(*backend, scene, o.render.view);
     row.build = backend->stats();
     row.render = result.stats;
+    row.isa = json_isa(row.backend, backend->isa());
     if (!row.heatmap_png.empty()) {
         progress.stage(name + ": tracing the cost of every pixel");
         row.heatmap = cost_map(*backend, o.render.view, *parse_cost_kind(o.heatmap));
@@ -342,7 +349,8 @@ int run_compare(CompareOptions& o) {
     }
     write_heatmaps(files, rows);
     progress.clear();
-    if (!o.json_path.empty()) files.write_text(o.json_path, table_json(o, rows).dump(2) + "\n");
+    if (!o.json_path.empty())
+        files.write_text(o.json_path, table_json(o, threads, rows).dump(2) + "\n");
     files.commit();
     if (!o.quiet && !o.heatmap.empty()) print_heatmap_gaps(o, rows);
     return all_within ? kExitOk : kExitDifferent;

@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/exit_codes.h"
 #include "cli/format.h"
+#include "cli/json_identity.h"
 #include "cli/progress.h"
 #include "cli/render_job.h"
 #include "core/atomic_file.h"
@@ -48,9 +49,10 @@ nlohmann::ordered_json rays_json(const RayCounts& c) {
 /// What --stats says of every render: the run, the scene and the structure.
 nlohmann::ordered_json run_json(const RenderOptions& o, int threads, const BuildStats& build,
                                 const std::string& isa) {
-    return {
+    nlohmann::ordered_json run = json_identity(kRenderStatsSchema);
+    run.update(nlohmann::ordered_json{
         {"backend", o.backend},
-        {"isa", isa},
+        {"isa", json_isa(o.backend, isa)},
         {"scene", o.scene},
         {"level", o.level},
         {"spheres", build.sphere_count},
@@ -59,7 +61,8 @@ nlohmann::ordered_json run_json(const RenderOptions& o, int threads, const Build
         {"spp", o.view.spp},
         {"threads", threads},
         {"build_seconds", build.build_seconds},
-    };
+    });
+    return run;
 }
 
 /// run_json() with the structure's memory and the process's peak, then `output`.

@@ -46,7 +46,8 @@ target_link_libraries(sphereflake_test PRIVATE
 target_compile_definitions(sphereflake_test PRIVATE
     SPHEREFLAKE_REFERENCE_DIR="${SPHEREFLAKE_REFERENCE_DIR}"
     SPHEREFLAKE_CLI="$<TARGET_FILE:sphereflake>"
-    SPHEREFLAKE_BENCH="$<TARGET_FILE:sphereflake_bench>")
+    SPHEREFLAKE_BENCH="$<TARGET_FILE:sphereflake_bench>"
+    SPHEREFLAKE_VERSION_TEXT="${PROJECT_VERSION}")
 add_dependencies(sphereflake_test sphereflake sphereflake_bench)
 gtest_discover_tests(sphereflake_test DISCOVERY_TIMEOUT 60)
 

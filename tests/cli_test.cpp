@@ -179,6 +179,36 @@ TEST_F(CliTest, RenderWritesImageSummaryAndStats) {
     EXPECT_DOUBLE_EQ(stats["bytes_per_sphere"].get<double>(), 10 * 108.0 / 91);
 }
 
+// Every JSON the program writes says which document it is and which program wrote it
+// (docs/json.md), and compare's says its threads and each backend's ISA.
+TEST_F(CliTest, EveryJsonCarriesItsSchemaProgramThreadsAndIsa) {
+    const auto identity_of = [](const nlohmann::json& j, const std::string& schema) {
+        EXPECT_EQ(j["schema"], schema);
+        EXPECT_EQ(j["program"], "sphereflake");
+        EXPECT_EQ(j["version"], SPHEREFLAKE_VERSION_TEXT);
+        EXPECT_FALSE(j["commit"].get<std::string>().empty());
+    };
+    ASSERT_EQ(run_cli(dir_, {"render", "--level", "3", "--size", "16", "--backend",
+                             "embree-user", "-o", "a.png", "--stats", "s.json"})
+                  .exit_code,
+              0);
+    const auto stats = nlohmann::json::parse(read_text(dir_ / "s.json"));
+    identity_of(stats, "sphereflake.render-stats/1");
+    EXPECT_EQ(stats["isa"], "embree");
+    // First, so that a reader meets it before the rest.
+    EXPECT_EQ(nlohmann::ordered_json::parse(read_text(dir_ / "s.json")).begin().key(),
+              "schema");
+    const CliRun compare =
+        run_cli(dir_, {"compare", "--level", "3", "--size", "16", "--spp", "1", "--threads",
+                       "1", "--backends", "skiparray,skiparray-2005", "--json", "c.json"});
+    ASSERT_LE(compare.exit_code, 1) << compare.err;
+    const auto table = nlohmann::json::parse(read_text(dir_ / "c.json"));
+    identity_of(table, "sphereflake.compare/1");
+    EXPECT_EQ(table["threads"], 1);
+    EXPECT_EQ(table["backends"][0]["isa"], isa_name(best_isa()));
+    EXPECT_EQ(table["backends"][1]["isa"], "build");
+}
+
 TEST_F(CliTest, QuietPrintsNothing) {
     const CliRun run = run_cli(dir_, {"render", "--level", "2", "--size", "16", "--quiet"});
     EXPECT_EQ(run.exit_code, 0) << run.err;
