@@ -58,6 +58,32 @@ void quantise(OIIO::ImageBuf& buffer, int levels) {
     buffer.set_pixels(roi, OIIO::TypeDesc::FLOAT, values.data());
 }
 
+/// Brings a float file's values to the steps of an integer file of `levels` steps the way
+/// this program writes one (Image::pixels_8bit(): floor(256 v) for 8 bits, clamped): the
+/// PNG of a render then equals its EXR. (Rounding to the nearest step did not: 1,303 of
+/// 16,384 pixels of a level-5 render were one step apart.) NaN stays NaN.
+void to_written_steps(OIIO::ImageBuf& buffer, int levels) {
+    const OIIO::ROI roi = buffer.roi();
+    std::vector<float> values(roi.npixels() * static_cast<std::size_t>(roi.nchannels()));
+    buffer.get_pixels(roi, OIIO::TypeDesc::FLOAT, values.data());
+    const double top = levels;
+    for (float& v : values)
+        if (!std::isnan(v)) v = float(std::clamp(std::floor((top + 1) * v), 0.0, top) / top);
+    buffer.set_pixels(roi, OIIO::TypeDesc::FLOAT, values.data());
+}
+
+/// A grey file as three equal channels, to be compared with a colour one (a grey render
+/// written as PPM, which holds colour only, is R = G = B).
+void grey_as_rgb(OIIO::ImageBuf& buffer) {
+    if (buffer.spec().nchannels != 1) return;
+    const int channel_order[] = {0, 0, 0};
+    const std::string names[] = {"R", "G", "B"};
+    OIIO::ImageBuf rgb;
+    if (!IBA::channels(rgb, buffer, 3, channel_order, {}, names))
+        throw std::runtime_error("cannot widen a grey picture to RGB: " + rgb.geterror());
+    buffer = std::move(rgb);
+}
+
 /// The picture's 8-bit values as floats of full scale 1, one channel named Y (or R, G, B);
 /// a mean that is not finite stays NaN, so that the comparison sees it.
 OIIO::ImageBuf as_buffer(const Image& image) {
@@ -232,15 +258,22 @@ ImageDifference compare_files(const std::string& a, const std::string& b,
                               const std::string& difference, bool only_if_different) {
     Loaded la = read_image_file(a), lb = read_image_file(b);
     check_same_size(la.buffer, lb.buffer, "'" + a + "' and '" + b + "'");
-    // Compare at the coarser grid: a float or 16-bit file is rounded to the 8-bit steps of
-    // the other; two float files are compared as they are.
+    const int ca = la.buffer.spec().nchannels, cb = lb.buffer.spec().nchannels;
+    if (ca == 1 && cb == 3) grey_as_rgb(la.buffer);
+    if (ca == 3 && cb == 1) grey_as_rgb(lb.buffer);
+    // Compare at the coarser grid: a 16-bit file is rounded to the 8-bit steps of the other,
+    // a float file brought to them as this program writes 8-bit files; two float files are
+    // compared as they are.
     const int levels = la.levels && lb.levels ? std::min(la.levels, lb.levels)
                                               : std::max(la.levels, lb.levels);
-    // Both go through the same rounding: OpenImageIO's 8-bit to float (v * (1 / 255.0f))
-    // and a rounded 16-bit value divided by 255 can differ in the last bit.
-    if (levels) {
-        quantise(la.buffer, levels);
-        quantise(lb.buffer, levels);
+    // Integer files go through the same rounding: OpenImageIO's 8-bit to float (v * (1 /
+    // 255.0f)) and a rounded 16-bit value divided by 255 can differ in the last bit.
+    for (Loaded* file : {&la, &lb}) {
+        if (!levels) break;
+        if (file->levels)
+            quantise(file->buffer, levels);
+        else
+            to_written_steps(file->buffer, levels);
     }
     const ImageDifference d = compare_buffers(la.buffer, lb.buffer, tolerance);
     if (files && !difference.empty() && d.channels_a == d.channels_b &&

@@ -96,13 +96,57 @@ TEST_F(DiffGate, AChangeInOneChannelOnlyFailsAndIsLocated) {
         EXPECT_NE(run.out.find(word), std::string::npos) << word << " in " << run.out;
 }
 
-TEST_F(DiffGate, DifferentChannelCountsFailNamingBoth) {
+// A grey file is compared with a colour one as R = G = B (a grey render written as PPM,
+// which holds colour only, equals its PNG); other channel counts fail, naming both.
+TEST_F(DiffGate, GreyAgainstColourIsComparedAsThreeEqualChannels) {
     std::vector<float> grey(std::size_t(kW) * kH);
-    for (std::size_t i = 0; i < grey.size(); ++i) grey[i] = base_[3 * i];
+    for (std::size_t i = 0; i < grey.size(); ++i) grey[i] = base_[3 * i];  // base_ is R = G = B
     write_file(dir_ / "grey.png", 1, grey);
-    const CliRun run = diff({"grey.png", "rgb.png"});
+    const CliRun same = diff({"grey.png", "rgb.png"});
+    EXPECT_EQ(same.exit_code, 0) << same.out << same.err;
+    EXPECT_NE(same.out.find("0 of 1000 pixels differ"), std::string::npos) << same.out;
+    std::vector<float> green = base_;
+    at(green, 3, 14, 9, 1) = std::min(1.0f, at(green, 3, 14, 9, 1) + 64 / 255.0f);
+    write_file(dir_ / "green.png", 3, green);
+    const CliRun colour = diff({"grey.png", "green.png"});
+    EXPECT_EQ(colour.exit_code, 1) << colour.out;
+    EXPECT_NE(colour.out.find("at (14, 9) channel G"), std::string::npos) << colour.out;
+}
+
+// One render written in every output format: every pair of files compares equal (8-bit
+// files in their steps, the float EXR brought to them as the program writes them), for the
+// grey 2005 scene and the colour balls scene.
+TEST_F(DiffGate, OneRenderInEveryFormatPairComparesEqual) {
+    struct Case {
+        const char* scene;
+        std::vector<std::string> formats;
+    };
+    for (const Case& c : {Case{"2005", {"png", "tif", "ppm", "pgm", "exr"}},
+                          Case{"balls", {"png", "tif", "ppm", "exr"}}}) {
+        for (const std::string& format : c.formats) {
+            const CliRun render =
+                test::run_cli(dir_, {"render", "--scene", c.scene, "--level", "3", "--size",
+                                     "48x32", "-o", std::string(c.scene) + "." + format});
+            ASSERT_EQ(render.exit_code, 0) << render.err;
+        }
+        for (std::size_t i = 0; i < c.formats.size(); ++i)
+            for (std::size_t j = i + 1; j < c.formats.size(); ++j) {
+                const std::string a = std::string(c.scene) + "." + c.formats[i],
+                                  b = std::string(c.scene) + "." + c.formats[j];
+                const CliRun run = diff({a, b});
+                EXPECT_EQ(run.exit_code, 0) << a << " vs " << b << ": " << run.out << run.err;
+                EXPECT_NE(run.out.find("0 of 1536 pixels differ"), std::string::npos)
+                    << run.out;
+            }
+    }
+}
+
+TEST_F(DiffGate, DifferentChannelCountsFailNamingBoth) {
+    std::vector<float> grey_alpha(std::size_t(kW) * kH * 2, 1.0f);
+    write_file(dir_ / "ga.png", 2, grey_alpha);
+    const CliRun run = diff({"ga.png", "rgb.png"});
     EXPECT_EQ(run.exit_code, 1) << run.err;
-    EXPECT_NE(run.out.find("1 channel against 3 channels"), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find("2 channels against 3 channels"), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("FAIL"), std::string::npos) << run.out;
 }
 
@@ -343,9 +387,9 @@ TEST_F(DiffGate, AnImageInAFormatNotReadIsBadInput) {
 }
 
 TEST_F(DiffGate, ADifferencePictureThatCannotBeMadeIsSaidToBeMissing) {
-    std::vector<float> grey(std::size_t(kW) * kH, 0.5f);
-    write_file(dir_ / "grey.png", 1, grey);
-    const CliRun run = diff({"grey.png", "rgb.png", "-o", "d.png"});
+    std::vector<float> grey_alpha(std::size_t(kW) * kH * 2, 0.5f);
+    write_file(dir_ / "ga.png", 2, grey_alpha);
+    const CliRun run = diff({"ga.png", "rgb.png", "-o", "d.png"});
     EXPECT_EQ(run.exit_code, 1) << run.err;
     EXPECT_NE(run.out.find("-o not written"), std::string::npos) << run.out;
     EXPECT_FALSE(fs::exists(dir_ / "d.png"));
