@@ -82,7 +82,25 @@ TEST_P(LayoutVariants, CountTheirWork) {
             EXPECT_EQ(counts->rays, rays.size()) << spec;
             EXPECT_GT(counts->nodes, 0u) << spec;
             EXPECT_GT(counts->sphere_tests, 0u) << spec;
+            EXPECT_GT(counts->bound_tests, 0u) << spec;
         }
+    }
+}
+
+// The counters mean one thing in every backend that counts (docs/layouts.md, "Counters"): a
+// node is a visit, a bound test one ray against one bounding volume (a box, a bounding
+// sphere, a lane of a wide test), a sphere test one ray against one sphere. Every backend
+// with bounds counts them; the brute-force oracles have none.
+TEST(Counters, EveryBackendThatCountsCountsItsBoundTests) {
+    const std::vector<Ray> rays =
+        test::random_rays(test::RayOrigins::kOutside, 300, 20261216, 3);
+    for (const BackendInfo& info : backend_registry()) {
+        const auto backend = test::build_backend(info.key, 3);
+        const auto counts = backend->count_traversal(rays, false);
+        if (!counts) continue;
+        const bool has_bounds = info.key.rfind("bruteforce", 0) != 0;
+        EXPECT_EQ(counts->bound_tests > 0, has_bounds) << info.key;
+        EXPECT_GT(counts->sphere_tests, 0u) << info.key;
     }
 }
 

@@ -31,6 +31,7 @@ struct Bvh2Walk {
                      TraversalCounts* counts) {
         const SlabRay s = slab_ray(r);
         float entry;
+        if constexpr (Count) ++counts->bound_tests;  // the root's box
         if (!meets_box(*tree.root, s, r.tnear, c.t, entry)) return;
         const Bvh2Node* stack[kMaxBvhDepth];
         float stack_entry[kMaxBvhDepth];
@@ -39,7 +40,7 @@ struct Bvh2Walk {
         for (;;) {
             if (node->count == 0) {
                 // Inner node: both children's boxes, the nearer visited first.
-                if constexpr (Count) ++counts->nodes;
+                if constexpr (Count) ++counts->nodes, counts->bound_tests += 2;  // two boxes
                 const Bvh2Pair& pair = tree.pairs[node->first];
                 float e0, e1;
                 const bool h0 = meets_box(pair.child[0], s, r.tnear, c.t, e0);

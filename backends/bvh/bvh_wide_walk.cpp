@@ -36,7 +36,7 @@ struct WideWalk {
             if (!ChildRef::is_leaf(ref)) {
                 // All N child boxes, P lanes at a time; NaN-dropping max/min keep a bound a
                 // 0 * inf slab would spoil.
-                if constexpr (Count) ++counts->nodes;
+                if constexpr (Count) ++counts->nodes, counts->bound_tests += N;  // N boxes
                 const WideNode<N>& node = tree.nodes[ref];
                 const F closest = splat<P>(c.t);
                 float e[N];

@@ -62,7 +62,6 @@ std::uint64_t EmbreeBackend<G>::estimate_bytes(int level) {
 
 template <EmbreeGeometry G>
 BuildStats EmbreeBackend<G>::build_structure(const FlakeLayout& layout) {
-    const int level = layout.level();
     const std::uint64_t count = layout.sphere_count();
     scene_.reset();
     spheres_.assign(count, glm::vec4(0.0f));

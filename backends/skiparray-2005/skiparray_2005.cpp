@@ -10,7 +10,6 @@ std::uint64_t SkipArray2005::estimate_bytes(int level) {
 }
 
 BuildStats SkipArray2005::build_structure(const FlakeLayout& layout) {
-    const int level = layout.level();
     count_ = layout.sphere_count();
     // Raw storage, as in 2005: every slot is written exactly once by the generator.
     nodes_.reset(new SkipNode2005[count_]);
@@ -40,7 +39,7 @@ std::uint32_t SkipArray2005::walk(const Ray& ray, double& closest_out,
     std::uint64_t i = 0;
     while (i < count) {
         const SkipNode2005& node = nodes[i];
-        if constexpr (Count) ++counts->nodes;
+        if constexpr (Count) ++counts->nodes, ++counts->bound_tests;  // its bounding sphere
         const Roots2005 bound =
             sphere_roots_2005(origin, direction, node.bound_center, node.bound_radius);
         if (!bound.valid || bound.t2 < tnear || !(bound.t1 < closest)) {

@@ -59,6 +59,8 @@ void walk_packet(const SkipScene& s, const FloatRay* rays, int n, float* closest
         // Skip the subtree when no ray's segment meets its bound. segment_meets_ball()
         // without the square root: entry b - s < closest and exit b + s > tnear.
         if (depth.bound_sq > 0) {
+            if constexpr (Count)
+                counts->bound_tests += static_cast<unsigned>(__builtin_popcount(live));
             const F disc = depth.bound_sq - miss_sq;
             const F to_far = b - closest, to_near = tnear - b;
             const Ints<W> meets = (disc >= 0) & ((to_far < 0) | (to_far * to_far < disc)) &
