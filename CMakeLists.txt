@@ -2,17 +2,28 @@ cmake_minimum_required(VERSION 3.25)
 project(sphereflake VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Comparative sphereflake renderer: skip-array BVH against Embree")
 
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# A Release build unless told otherwise, when this is the project being built (a project that
+# adds this one with add_subdirectory keeps its own choice).
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+if(PROJECT_IS_TOP_LEVEL)
+    set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()
 
 option(SPHEREFLAKE_NATIVE "Compile for this machine's CPU (-march=native); exactness is kept" OFF)
-option(SPHEREFLAKE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SPHEREFLAKE_BUILD_CLI "Build the sphereflake command-line program" ON)
+option(SPHEREFLAKE_BUILD_BENCH "Build the sphereflake_bench suite" ${PROJECT_IS_TOP_LEVEL})
+option(SPHEREFLAKE_BUILD_TESTS "Build the GoogleTest suite (needs the CLI and the bench)"
+       ${PROJECT_IS_TOP_LEVEL})
 option(SPHEREFLAKE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (tools/sanitize)" OFF)
+if(SPHEREFLAKE_BUILD_TESTS AND NOT (SPHEREFLAKE_BUILD_CLI AND SPHEREFLAKE_BUILD_BENCH))
+    message(FATAL_ERROR "SPHEREFLAKE_BUILD_TESTS needs SPHEREFLAKE_BUILD_CLI and "
+        "SPHEREFLAKE_BUILD_BENCH (the tests run both); turn the tests off or those on")
+endif()
 
 find_package(glm REQUIRED)
 find_package(TBB REQUIRED)
@@ -28,8 +39,10 @@ if(NOT EXISTS /usr/include/opencv4)
         endif()
     endforeach()
 endif()
-find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
+if(SPHEREFLAKE_BUILD_CLI OR SPHEREFLAKE_BUILD_TESTS)
+    find_package(CLI11 REQUIRED)
+    find_package(nlohmann_json 3 REQUIRED)
+endif()
 
 # Flags every target carries. Exact pictures are promised, so floating-point contraction
 # stays off (an FMA changes rounding) and fast-math is never enabled.
@@ -42,8 +55,6 @@ add_library(sphereflake::flags ALIAS sphereflake_flags)
 target_compile_options(sphereflake_flags INTERFACE
     -Wall -Wextra -Wpedantic -Wno-restrict -ffp-contract=off -fno-fast-math -fno-math-errno
     $<$<AND:$<BOOL:${SPHEREFLAKE_NATIVE}>,$<NOT:$<BOOL:$<TARGET_PROPERTY:SPHEREFLAKE_ISA_VARIANT>>>>:-march=native>)
-target_compile_definitions(sphereflake_flags INTERFACE
-    GLM_FORCE_XYZW_ONLY GLM_FORCE_CTOR_INIT)
 if(SPHEREFLAKE_SANITIZE)
     # Every error stops the program, so a test that trips a sanitizer fails.
     set(sanitize_flags -fsanitize=address,undefined -fno-sanitize-recover=all
@@ -54,8 +65,13 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(backends)
-add_subdirectory(cli)
-add_subdirectory(bench)
+if(SPHEREFLAKE_BUILD_CLI)
+    add_subdirectory(cli)
+endif()
+if(SPHEREFLAKE_BUILD_BENCH)
+    add_subdirectory(bench)
+endif()
+include(cmake/install.cmake)
 
 if(SPHEREFLAKE_BUILD_TESTS)
     include(CTest)

@@ -21,7 +21,11 @@ add_library(sphereflake_core STATIC
     scene.cpp
     shading.cpp)
 add_library(sphereflake::core ALIAS sphereflake_core)
-target_include_directories(sphereflake_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(sphereflake_core PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/sphereflake>)
+# GLM's settings are part of the headers' meaning, so they go to every user; the warning and
+# floating-point flags (sphereflake::flags) reach the project's own targets only.
+target_compile_definitions(sphereflake_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_FORCE_CTOR_INIT)
 target_link_libraries(sphereflake_core
-    PUBLIC sphereflake::flags glm::glm TBB::tbb
+    PUBLIC $<BUILD_INTERFACE:sphereflake_flags> glm::glm TBB::tbb
     PRIVATE OpenImageIO::OpenImageIO ${CMAKE_DL_LIBS})

@@ -69,3 +69,7 @@ set_tests_properties(Readme.TwoCommitComparisonRunsAsWritten PROPERTIES SKIP_RET
 add_test(NAME Report.PlainBenchJsonIsReportedOrRefused
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report_plain_json.sh
         ${PROJECT_SOURCE_DIR} $<TARGET_FILE:sphereflake_bench>)
+# An installed package and a separate project built against it (tests/consumer).
+add_test(NAME Install.AConsumerProjectBuildsAgainstThePackage
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/install_consumer.sh
+        ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

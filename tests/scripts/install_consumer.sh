@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# cmake --install of this build into a scratch prefix, then a separate project
+# (tests/consumer) configured against it with find_package(sphereflake), built and run: it
+# traces rays through two backends created by key.
+#   install_consumer.sh SOURCE_DIR BUILD_DIR
+set -euo pipefail
+src=$1 build=$2
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+cmake --install "$build" --prefix "$scratch/prefix" >/dev/null
+cmake -S "$src/tests/consumer" -B "$scratch/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_PREFIX_PATH="$scratch/prefix" >/dev/null
+cmake --build "$scratch/consumer" >/dev/null
+"$scratch/consumer/trace_two"
