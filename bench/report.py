@@ -36,8 +36,9 @@ DOCS = os.path.join(ROOT, "docs")
 DEFAULT_OUT_DIR = os.path.join(ROOT, "build", "report")
 EMBREE = ("embree-user", "embree-spheres")  # ratios are against the faster of the two
 KINDS = ("primary", "shadow", "random", "reflect", "lights")
-NAME = re.compile(r"BM_(?P<what>Build|Trace)/(?P<backend>[^/]+)/level:(?P<level>\d+)"
-                  r"(?:/rays:(?P<rays>\w+))?(?:/workers:(?P<workers>\d+))?")
+NAME = re.compile(r"BM_(?P<what>Build|Trace|Render)/(?P<backend>[^/]+)/level:(?P<level>\d+)"
+                  r"(?:/rays:(?P<rays>\w+))?(?:/scene:(?P<scene>\w+))?"
+                  r"(?:/workers:(?P<workers>\d+))?")
 UNIT = {"ms": 1e3, "us": 1e6, "ns": 1e9, "s": 1}
 
 
@@ -80,7 +81,7 @@ class Measure:
 
 
 def value(row, what):
-    if what == "Build":
+    if what in ("Build", "Render"):
         return row["real_time"] / UNIT[row["time_unit"]]
     return row["rays_per_second"] / 1e6
 
@@ -99,7 +100,7 @@ def parse(report):
             entry["aggregates"][row["aggregate_name"]] = row
         else:
             entry["runs"].append(row)
-    builds, traces, extra = {}, {}, {}
+    builds, traces, extra, renders = {}, {}, {}, {}
     for (what, backend, level, kind, workers), entry in rows.items():
         agg, runs = entry["aggregates"], entry["runs"]
         if {"median", "min", "max"} <= agg.keys():
@@ -114,10 +115,12 @@ def parse(report):
             continue
         if what == "Build":
             builds[(backend, level)] = (measure, entry["row"].get("bytes_per_sphere"))
+        elif what == "Render":
+            renders[(backend, level, workers)] = measure
         else:
             traces[(backend, level, kind, workers)] = measure
             extra[(backend, level, kind, workers)] = entry["row"]
-    return builds, traces, extra
+    return builds, traces, extra, renders
 
 
 def table(header, rows):
@@ -256,15 +259,16 @@ def describe_run(report, source, command):
     return lines
 
 
-def write(report, source, out_dir, update_docs):
-    builds, traces, extra = parse(report)
-    if not builds and not traces:
+def report_text(report, source, command):
+    """The report's markdown lines and the README's summary, and what the plots need."""
+    builds, traces, extra, renders = parse(report)
+    if not builds and not traces and not renders:
         sys.exit("report.py: the JSON holds no sphereflake benchmark rows")
     backends = sorted({b for b, _ in builds} | {b for b, *_ in traces},
                       key=lambda b: (b.startswith("embree"), b))
     levels = sorted({l for _, l in builds} | {l for _, l, *_ in traces})
     all_workers = sorted({w for *_, w in traces}, reverse=True)
-    out = ["# Performance", ""] + describe_run(report, source, " --update-docs" if update_docs else "") + [
+    out = ["# Performance", ""] + describe_run(report, source, command) + [
         "", "![Throughput against level](performance_throughput.png)", "",
         "![Build time against level](performance_build.png)", ""]
     for w in all_workers:
@@ -295,12 +299,30 @@ def write(report, source, out_dir, update_docs):
                 row = extra.get((b, l, k, w))
                 if not row:
                     continue
-                nodes, tests = row.get("nodes_per_ray"), row.get("sphere_tests_per_ray")
-                rows.append([l, b, k, f"{int(row.get('rays', 0)):,}",
-                             f"{nodes:.1f}" if nodes is not None else "",
-                             f"{tests:.2f}" if tests is not None else ""])
-    out += [table(["level", "backend", "rays", "ray count", "nodes / ray", "sphere tests / ray"],
-                  rows), ""]
+                counted = [row.get(c) for c in ("nodes_per_ray", "bound_tests_per_ray",
+                                                 "sphere_tests_per_ray")]
+                rows.append([l, b, k, f"{int(row.get('rays', 0)):,}"] +
+                            [f"{c:.2f}" if c is not None else "" for c in counted])
+    out += [table(["level", "backend", "rays", "ray count", "nodes / ray", "bound tests / ray",
+                   "sphere tests / ray"], rows), ""]
+    if renders:
+        out += ["## Balls scene renders", "",
+                "`BM_Render/KEY/level:N/scene:balls`: one whole render of SPD's balls scene "
+                "(eye, shadow and reflection rays to depth 5, the floor, the shading) at the "
+                "bench's view side, seconds (median, min-max), and the faster Embree "
+                "backend's time over this one's (above 1: faster than Embree).", ""]
+        rows = []
+        for w in sorted({w for *_, w in renders}, reverse=True):
+            for l in sorted({l for _, l, _ in renders}):
+                ref = [renders[(e, l, w)] for e in EMBREE if (e, l, w) in renders]
+                fastest = min(ref, key=lambda x: x.median) if ref else None
+                for b in backends:
+                    if (b, l, w) in renders:
+                        m = renders[(b, l, w)]
+                        rows.append([w, l, b, m.text(4),
+                                     ratio_text(m, fastest, higher_is_better=False)])
+        out += [table(["workers", "level", "backend", "render s", "faster Embree / this"],
+                      rows), ""]
     out += ["## Build", "", "Seconds (median, min-max), and the ratio of the faster Embree "
             "build's time to this one's (above 1: faster than Embree).", ""]
     rows = []
@@ -315,8 +337,15 @@ def write(report, source, out_dir, update_docs):
                          f"{bps:.1f}" if bps is not None else ""])
     out += [table(["level", "backend", "build s", "faster Embree / this", "bytes per sphere"],
                   rows), ""]
-    plots(builds, traces, backends, levels, all_workers[0] if all_workers else 1, out_dir)
     summary = readme_summary(report, builds, traces, source)
+    plot_data = (builds, traces, backends, levels, all_workers[0] if all_workers else 1)
+    return out, summary, plot_data, len(builds), len(traces)
+
+
+def write(report, source, out_dir, update_docs):
+    out, summary, plot_data, n_builds, n_traces = report_text(
+        report, source, " --update-docs" if update_docs else "")
+    plots(*plot_data, out_dir)
 
     def write_text(text):
         def write_to(path):
@@ -331,7 +360,7 @@ def write(report, source, out_dir, update_docs):
     else:
         replace_file(os.path.join(out_dir, "summary.md"), write_text(summary + "\n"))
         where = f"{shown_path(out_dir)}/: performance.md, its plots and summary.md"
-    print(f"wrote {where} ({len(builds)} builds, {len(traces)} traces)")
+    print(f"wrote {where} ({n_builds} builds, {n_traces} traces)")
 
 
 README = os.path.join(ROOT, "README.md")
@@ -431,6 +460,31 @@ def run_suite(bench, levels, image, bench_filter, out):
     return out
 
 
+def check_docs():
+    """Exit 0 when docs/performance.md and README.md's table are what bench/results.json
+    gives, else 1 naming the file that disagrees: the docs quote their run, not another."""
+    source = os.path.join(HERE, "results.json")
+    with open(source) as f:
+        report = json.load(f)
+    out, summary, *_ = report_text(report, f"`{shown_path(source)}`", " --update-docs")
+    with open(os.path.join(DOCS, "performance.md")) as f:
+        performance = f.read()
+    with open(README) as f:
+        readme = f.read()
+    begin, end = readme.find(README_BEGIN), readme.find(README_END)
+    problems = []
+    if performance != "\n".join(out):
+        problems.append("docs/performance.md")
+    if begin < 0 or readme[begin:end + len(README_END)] != summary:
+        problems.append("README.md's performance summary")
+    if problems:
+        sys.exit(f"report.py --check: {' and '.join(problems)} differ from what "
+                 f"{shown_path(source)} gives; rewrite them with "
+                 "/usr/bin/python3 bench/report.py --json bench/results.json --update-docs")
+    print(f"report.py --check: docs/performance.md and README.md agree with "
+          f"{shown_path(source)}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -449,7 +503,12 @@ def main():
     parser.add_argument("--update-docs", action="store_true",
                         help="write docs/performance.md, its plots, README.md's summary and "
                         "bench/results.json (the reference run) instead of OUT_DIR")
+    parser.add_argument("--check", action="store_true",
+                        help="only check that docs/performance.md and README.md's table are "
+                        "what bench/results.json gives (exit 1 naming what differs)")
     args = parser.parse_args()
+    if args.check:
+        return check_docs()
     if args.update_docs and args.out_dir:
         parser.error("--out-dir and --update-docs name two places for one report; give one")
     out_dir = DOCS if args.update_docs else os.path.abspath(args.out_dir or DEFAULT_OUT_DIR)

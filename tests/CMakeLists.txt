@@ -73,3 +73,6 @@ add_test(NAME Report.PlainBenchJsonIsReportedOrRefused
 add_test(NAME Install.AConsumerProjectBuildsAgainstThePackage
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/install_consumer.sh
         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# The generated docs (docs/performance.md, README.md's table) are what their run gives.
+add_test(NAME Report.DocsAgreeWithTheirRun
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/report.py --check)

@@ -18,13 +18,13 @@ namespace {
 constexpr View kView{24, 16, 4};
 
 TEST(CostMap, WorkIsWhereTheFlakeIs) {
-    // A corner pixel's rays miss the flake's bound: each visits the root node alone and
-    // tests no sphere. Pixels on the flake cost more.
+    // A corner pixel's rays miss the flake's bound: each visits the root node alone, tests
+    // its bounding sphere and no sphere. Pixels on the flake cost more.
     const auto backend = test::build_backend("skiparray", 4);
     const CostMap nodes = cost_map(*backend, kView, CostKind::kNodes);
     const CostMap tests = cost_map(*backend, kView, CostKind::kTests);
     EXPECT_EQ(nodes.value.front(), float(kView.spp));
-    EXPECT_EQ(tests.value.front(), 0.0f);
+    EXPECT_EQ(tests.value.front(), float(kView.spp));  // one bound test per ray
     const std::size_t centre = std::size_t(kView.height / 2) * kView.width + kView.width / 2;
     EXPECT_GT(nodes.value[centre], 4.0f * kView.spp);
     EXPECT_GT(tests.value[centre], 0.0f);
