@@ -19,6 +19,8 @@ option(SPHEREFLAKE_BUILD_CLI "Build the sphereflake command-line program" ON)
 option(SPHEREFLAKE_BUILD_BENCH "Build the sphereflake_bench suite" ${PROJECT_IS_TOP_LEVEL})
 option(SPHEREFLAKE_BUILD_TESTS "Build the GoogleTest suite (needs the CLI and the bench)"
        ${PROJECT_IS_TOP_LEVEL})
+option(SPHEREFLAKE_BUILD_PYTHON "Build the Python module (needs pybind11-dev, python3-numpy)"
+       ${PROJECT_IS_TOP_LEVEL})
 option(SPHEREFLAKE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (tools/sanitize)" OFF)
 if(SPHEREFLAKE_BUILD_TESTS AND NOT (SPHEREFLAKE_BUILD_CLI AND SPHEREFLAKE_BUILD_BENCH))
     message(FATAL_ERROR "SPHEREFLAKE_BUILD_TESTS needs SPHEREFLAKE_BUILD_CLI and "
@@ -65,11 +67,21 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(backends)
+include(cmake/stamp.cmake)
 if(SPHEREFLAKE_BUILD_CLI)
     add_subdirectory(cli)
 endif()
 if(SPHEREFLAKE_BUILD_BENCH)
     add_subdirectory(bench)
+endif()
+if(SPHEREFLAKE_BUILD_PYTHON)
+    # Debian's Python, the one python3-numpy and pybind11-dev serve (a pyenv python3 first on
+    # the PATH has neither); -DPython3_EXECUTABLE=... picks another.
+    if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+        set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is for")
+    endif()
+    find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module NumPy)
+    add_subdirectory(bench/python)
 endif()
 include(cmake/install.cmake)
 

@@ -13,9 +13,9 @@ bench/results.json, the files the repository keeps.
                                                          # or of sphereflake_bench)
   /usr/bin/python3 bench/report.py --update-docs         # the reference run, into docs/
 
-A run is one sphereflake_bench process per level, with Google Benchmark's random
-interleaving of that level's repetitions (all of a level's scenes are held at once; every
-level at once would not fit in memory at level 9), merged into one JSON. Everything the
+A run is one sphereflake_bench process per level and scene (2005, balls), with Google
+Benchmark's random interleaving of its repetitions (all of a level's structures are held at
+once; every level, or both scenes of level 9, would not fit in memory), merged into one JSON. Everything the
 report says about the machine and the build comes from that JSON, never from the machine
 running this script.
 
@@ -418,25 +418,41 @@ def update_readme(text):
     replace_file(README, write_readme)
 
 
+def has_rows(bench, wanted, scene):
+    """Whether `bench --scene=SCENE` has rows matching `wanted` (it exits 2 when none)."""
+    listing = subprocess.run([bench, f"--benchmark_filter={wanted}", f"--scene={scene}",
+                              "--benchmark_list_tests"], capture_output=True, text=True)
+    return listing.returncode == 0 and listing.stdout.strip() != ""
+
+
 def run_suite(bench, levels, image, bench_filter, out):
-    """One process per level (or one with `bench_filter`), its repetitions randomly
-    interleaved; one merged JSON."""
+    """One process per level and scene (or one with `bench_filter`), its repetitions randomly
+    interleaved; one merged JSON. A level's 2005 and balls rows run apart: both scenes' level-9
+    structures held at once do not fit in 24 GiB (the kernel killed the run)."""
     if not os.path.exists(bench):
         sys.exit(f"report.py: {bench} is missing; build it first "
                  "(cmake --build build --target sphereflake_bench, or bash .ci/bootstrap test)"
                  ", or name it with --bench")
+    if bench_filter is not None:
+        parts = [("filter", bench_filter, None)]
+    else:
+        parts = [(f"{level}", f"/level:{level}/", scene) for level in levels
+                 for scene in ("2005", "balls") if has_rows(bench, f"/level:{level}/", scene)]
     merged = None
-    for level in levels if bench_filter is None else ["filter"]:
-        part = f"{out}.level{level}.tmp"
-        wanted = bench_filter if bench_filter is not None else f"/level:{level}/"
+    for name, wanted, scene in parts:
+        part = f"{out}.{name}.{scene}.tmp"
         command = [bench, f"--benchmark_filter={wanted}",
                    "--benchmark_enable_random_interleaving=true",
                    f"--benchmark_out={part}", "--benchmark_out_format=json"]
+        if scene:
+            command.append(f"--scene={scene}")
         if image:
             command.append(f"--image={image}")
         print("report.py: " + " ".join(command), flush=True)
         status = subprocess.run(command).returncode
         if status != 0:
+            if os.path.exists(part):
+                os.remove(part)
             sys.exit(f"report.py: sphereflake_bench failed ({' '.join(command)}: exit "
                      f"{status})")
         with open(part) as f:
@@ -449,7 +465,7 @@ def run_suite(bench, levels, image, bench_filter, out):
         else:
             merged["benchmarks"] += run["benchmarks"]
         if bench_filter is None:
-            merged["context"]["sphereflake_load_avg_by_level"][str(level)] = run[
+            merged["context"]["sphereflake_load_avg_by_level"][f"{name} {scene}"] = run[
                 "context"].get("load_avg")
 
     def write_json(path):

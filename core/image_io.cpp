@@ -52,6 +52,10 @@ void write_pixels(const Image& image, const std::string& target, const std::stri
     OIIO::ImageSpec spec(image.width, image.height, channels,
                          is_float ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
     if (channels == 1) spec.channelnames = {"Y"};
+    // The values are linear (floor(256 * mean), no gamma, as in 2005): said so in the file
+    // (a PNG's gAMA chunk of 1.0), where a reader would otherwise take 8 bits as sRGB. The
+    // pixels are the same bytes.
+    spec.attribute("oiio:ColorSpace", "Linear");
     if (!out->open(temporary, spec)) fail(out->geterror());
 
     bool ok;

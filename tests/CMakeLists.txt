@@ -76,3 +76,17 @@ add_test(NAME Install.AConsumerProjectBuildsAgainstThePackage
 # The generated docs (docs/performance.md, README.md's table) are what their run gives.
 add_test(NAME Report.DocsAgreeWithTheirRun
     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/report.py --check)
+
+# The Python module (bench/python): its own tests, and the sweep example of docs/python.md run
+# small.
+if(SPHEREFLAKE_BUILD_PYTHON)
+    add_test(NAME Python.ModuleTracesRendersAndRefuses
+        COMMAND ${Python3_EXECUTABLE} -m unittest -v test_module
+        WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    add_test(NAME Python.TheSweepExampleRuns
+        COMMAND ${CMAKE_COMMAND} -E env SWEEP_LEVEL=3 SWEEP_RAYS=3000
+            SWEEP_OUT=${CMAKE_CURRENT_BINARY_DIR}/sweep.png
+            ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/python_sweep.py)
+    set_tests_properties(Python.ModuleTracesRendersAndRefuses Python.TheSweepExampleRuns
+        PROPERTIES ENVIRONMENT PYTHONPATH=${PROJECT_BINARY_DIR}/python)
+endif()
