@@ -10,6 +10,9 @@ endif()
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# Position-independent static libraries, so that the Python module (a shared object) can link
+# them; -fno-semantic-interposition (sphereflake::flags) keeps calls within them direct.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(PROJECT_IS_TOP_LEVEL)
     set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()
@@ -56,6 +59,7 @@ add_library(sphereflake::flags ALIAS sphereflake_flags)
 # SSE2 on every build (tests/CMakeLists.txt checks its objects).
 target_compile_options(sphereflake_flags INTERFACE
     -Wall -Wextra -Wpedantic -Wno-restrict -ffp-contract=off -fno-fast-math -fno-math-errno
+    -fno-semantic-interposition
     $<$<AND:$<BOOL:${SPHEREFLAKE_NATIVE}>,$<NOT:$<BOOL:$<TARGET_PROPERTY:SPHEREFLAKE_ISA_VARIANT>>>>:-march=native>)
 if(SPHEREFLAKE_SANITIZE)
     # Every error stops the program, so a test that trips a sanitizer fails.

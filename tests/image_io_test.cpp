@@ -67,6 +67,23 @@ INSTANTIATE_TEST_SUITE_P(Formats, EveryFormat,
                          testing::Values(".png", ".pgm", ".ppm", ".tif", ".exr"),
                          [](const auto& info) { return info.param.substr(1); });
 
+// The pictures are linear (floor(256 * mean), no gamma) and say so: a PNG carries gAMA 1.0,
+// which readers would otherwise replace by sRGB's; the pixel bytes are the same.
+TEST(ImageIo, PicturesDeclareTheyAreLinear) {
+    const std::string dir = test::make_temp_dir();
+    for (const char* ext : {".png", ".exr"}) {  // TIFF has no tag OpenImageIO reads back
+        const std::string path = dir + "/image" + ext;
+        write_image(gradient(8, 4), path);
+        const auto in = OIIO::ImageInput::open(path);
+        ASSERT_TRUE(in) << path;
+        EXPECT_EQ(in->spec().get_string_attribute("oiio:ColorSpace"), "Linear") << path;
+    }
+    const std::string png = read_text(dir + "/image.png");
+    const std::string gamma_one("gAMA\x00\x01\x86\xa0", 8);  // 100000: gamma 1.0
+    EXPECT_NE(png.find(gamma_one), std::string::npos);
+    fs::remove_all(dir);
+}
+
 TEST(ImageIo, UnknownExtensionIsRefusedAndNothingIsWritten) {
     const std::string dir = test::make_temp_dir();
     EXPECT_THROW(write_image(gradient(4, 4), dir + "/image.jpg2"), ImageFileError);

@@ -72,9 +72,8 @@ void in_batches(std::size_t n, int threads, Body&& body) {
     py::gil_scoped_release unlocked;
     tbb::task_arena arena(threads > 0 ? threads : tbb::info::default_concurrency());
     arena.execute([&] {
-        tbb::parallel_for(std::size_t(0), n, kBatch, [&](std::size_t b) {
-            body(b, std::min(kBatch, n - b));
-        });
+        tbb::parallel_for(std::size_t(0), n, kBatch,
+                          [&](std::size_t b) { body(b, std::min(kBatch, n - b)); });
     });
 }
 
@@ -187,16 +186,16 @@ class PyBackend {
 
 /// A render of `scene` with `backend`: the image (height x width, or x 3 for colour; the
 /// linear mean of each pixel) and the stats.
-py::tuple render(const PyBackend& backend, const std::string& scene_name, int width,
-                 int height, int spp, int threads) {
+py::tuple render_to_arrays(const PyBackend& backend, const std::string& scene_name, int width,
+                           int height, int spp, int threads) {
     const Scene& scene = scene_named(scene_name);
     if (width < 1 || height < 1) throw py::value_error("width and height must be 1 or more");
     RenderResult result;
     {
         py::gil_scoped_release unlocked;
-        tbb::global_control limit(tbb::global_control::max_allowed_parallelism,
-                                  static_cast<std::size_t>(
-                                      threads > 0 ? threads : tbb::info::default_concurrency()));
+        tbb::global_control limit(
+            tbb::global_control::max_allowed_parallelism,
+            static_cast<std::size_t>(threads > 0 ? threads : tbb::info::default_concurrency()));
         result = render_scene(backend.backend(), scene, View{width, height, spp});
     }
     const Image& image = result.image;
@@ -221,11 +220,14 @@ PYBIND11_MODULE(sphereflake, m) {
     using namespace sphereflake;
     m.doc() = "The sphereflake backends from Python: build by key, trace NumPy rays, render.";
     m.attr("__version__") = SPHEREFLAKE_VERSION;
-    m.def("backends", [] {
-        std::vector<std::string> keys;
-        for (const BackendInfo& info : backend_registry()) keys.push_back(info.key);
-        return keys;
-    }, "Every backend key, the default first.");
+    m.def(
+        "backends",
+        [] {
+            std::vector<std::string> keys;
+            for (const BackendInfo& info : backend_registry()) keys.push_back(info.key);
+            return keys;
+        },
+        "Every backend key, the default first.");
     py::class_<PyBackend>(m, "Backend")
         .def(py::init<const std::string&, int, const std::string&>(), py::arg("spec"),
              py::arg("level"), py::arg("scene") = "2005",
@@ -241,8 +243,7 @@ PYBIND11_MODULE(sphereflake, m) {
              py::arg("any_hit") = false, py::arg("tfar") = py::none(),
              "The walk's counters over the rays (docs/layouts.md); None for Embree.")
         .def_property_readonly("stats", &PyBackend::stats, "The structure: dict.");
-    m.def("render", &render, py::arg("backend"), py::arg("scene") = "2005",
+    m.def("render", &render_to_arrays, py::arg("backend"), py::arg("scene") = "2005",
           py::arg("width") = 256, py::arg("height") = 256, py::arg("spp") = 4,
-          py::arg("threads") = 0,
-          "Renders the scene: (image as a float64 array, stats dict).");
+          py::arg("threads") = 0, "Renders the scene: (image as a float64 array, stats dict).");
 }
