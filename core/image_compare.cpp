@@ -75,7 +75,6 @@ void to_written_steps(OIIO::ImageBuf& buffer, int levels) {
 /// A grey file as three equal channels, to be compared with a colour one (a grey render
 /// written as PPM, which holds colour only, is R = G = B).
 void grey_as_rgb(OIIO::ImageBuf& buffer) {
-    if (buffer.spec().nchannels != 1) return;
     const int channel_order[] = {0, 0, 0};
     const std::string names[] = {"R", "G", "B"};
     OIIO::ImageBuf rgb;
@@ -268,13 +267,13 @@ ImageDifference compare_files(const std::string& a, const std::string& b,
                                               : std::max(la.levels, lb.levels);
     // Integer files go through the same rounding: OpenImageIO's 8-bit to float (v * (1 /
     // 255.0f)) and a rounded 16-bit value divided by 255 can differ in the last bit.
-    for (Loaded* file : {&la, &lb}) {
-        if (!levels) break;
-        if (file->levels)
-            quantise(file->buffer, levels);
-        else
-            to_written_steps(file->buffer, levels);
-    }
+    if (levels)
+        for (Loaded* file : {&la, &lb}) {
+            if (file->levels)
+                quantise(file->buffer, levels);
+            else
+                to_written_steps(file->buffer, levels);
+        }
     const ImageDifference d = compare_buffers(la.buffer, lb.buffer, tolerance);
     if (files && !difference.empty() && d.channels_a == d.channels_b &&
         (!only_if_different || d.differing > 0))
