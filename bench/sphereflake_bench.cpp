@@ -180,7 +180,8 @@ void trace_benchmark(benchmark::State& state, std::string key, int level, RayKin
     const auto slot = std::make_pair(key, kind);
     if (!counts.count(slot)) counts[slot] = count_work(backend, set, any_hit(kind));
     if (const auto& c = counts[slot]) {
-        state.counters["nodes_per_ray"] = double(c->nodes) / double(c->rays);
+        if (c->walk_counted)  // embree-user counts its sphere tests, not Embree's walk
+            state.counters["nodes_per_ray"] = double(c->nodes) / double(c->rays);
         state.counters["sphere_tests_per_ray"] = double(c->sphere_tests) / double(c->rays);
         if (c->bound_tests)
             state.counters["bound_tests_per_ray"] = double(c->bound_tests) / double(c->rays);

@@ -19,6 +19,7 @@ struct CompareOptions {
     std::string json_path;
     bool quiet = false;
     std::string heatmap;  ///< --heatmap KIND: a cost picture per backend, one shared scale
+    std::string heatmap_scale = "linear";  ///< --heatmap-scale linear|log
 };
 
 struct DiffOptions {

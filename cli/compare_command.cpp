@@ -234,23 +234,39 @@ Image render_row(const CompareOptions& o, Row& row, TerminalProgress& progress,
 }
 
 /// The cost pictures of every row that has one, on the scale of the costliest, so that two
-/// layouts can be looked at side by side.
-void write_heatmaps(OutputFiles& files, const std::vector<Row>& rows) {
-    float top = 0;
+/// layouts can be looked at side by side; and all of them side by side in one picture.
+CostScale write_heatmaps(const CompareOptions& o, OutputFiles& files,
+                         const std::vector<Row>& rows, const std::string& mosaic_png) {
+    CostScale scale{0, o.heatmap_scale == "log"};
+    std::vector<CostPanel> panels;
     for (const Row& r : rows)
-        if (!r.heatmap_png.empty()) top = std::max(top, r.heatmap.scale_top());
-    for (const Row& r : rows) {
+        if (!r.heatmap_png.empty()) {
+            scale.top = std::max(scale.top, r.heatmap.scale_top());
+            panels.push_back({&r.heatmap, r.backend});
+        }
+    for (std::size_t i = 0, p = 0; i < rows.size(); ++i) {
+        const Row& r = rows[i];
         if (r.heatmap_png.empty()) continue;
-        const CostMap& map = r.heatmap;
+        const CostPanel& panel = panels[p++];
         files.write(
-            r.heatmap_png, [&](const std::string& t) { write_cost_png(map, top, t); },
+            r.heatmap_png, [&](const std::string& t) { write_cost_png(panel, scale, t); },
             [&](const std::string& t) {
-                verify_image_file(t, map.width, cost_png_height(map));
+                verify_image_file(t, r.heatmap.width, cost_png_height(r.heatmap));
             });
         files.write(
-            r.heatmap_exr, [&](const std::string& t) { write_cost_exr(map, t); },
-            [&](const std::string& t) { verify_image_file(t, map.width, map.height); });
+            r.heatmap_exr, [&](const std::string& t) { write_cost_exr(r.heatmap, t); },
+            [&](const std::string& t) {
+                verify_image_file(t, r.heatmap.width, r.heatmap.height);
+            });
     }
+    if (!panels.empty())
+        files.write(
+            mosaic_png, [&](const std::string& t) { write_cost_mosaic(panels, scale, t); },
+            [&](const std::string& t) {
+                verify_image_file(t, cost_mosaic_width(panels),
+                                  cost_png_height(*panels.front().map));
+            });
+    return scale;
 }
 
 /// One line per backend without a cost picture of the kind asked for.
@@ -258,8 +274,8 @@ void print_heatmap_gaps(const CompareOptions& o, const std::vector<Row>& rows) {
     for (const Row& r : rows)
         if (r.heatmap_png.empty())
             std::printf(
-                "no %s picture for %s: it does not count its walk (cycles works for "
-                "every backend)\n",
+                "no %s picture for %s: it does not count it (cycles works for every "
+                "backend, spheres for embree-user too)\n",
                 o.heatmap.c_str(), r.backend.c_str());
 }
 
@@ -288,6 +304,8 @@ int run_compare(CompareOptions& o) {
     OutputFiles files;
     if (!o.json_path.empty()) files.add("--json", o.json_path);
     prepare_out_dir(o.out_dir);
+    const std::string mosaic_png =
+        (fs::path(o.out_dir) / ("heat-" + o.heatmap + ".png")).string();
     std::vector<Row> rows;
     for (const std::string& spec : specs) {
         Row row;
@@ -313,6 +331,9 @@ int run_compare(CompareOptions& o) {
         }
         rows.push_back(row);
     }
+    if (std::any_of(rows.begin(), rows.end(),
+                    [](const Row& r) { return !r.heatmap_png.empty(); }))
+        files.add("--heatmap", mosaic_png);
     for (const std::string& spec : specs)
         check_memory(*find_backend(spec), o.render.level, o.render.view,
                      *find_scene(o.render.scene));
@@ -347,12 +368,19 @@ int run_compare(CompareOptions& o) {
             print_row(width, row);
         }
     }
-    write_heatmaps(files, rows);
+    const CostScale scale = write_heatmaps(o, files, rows, mosaic_png);
     progress.clear();
     if (!o.json_path.empty())
         files.write_text(o.json_path, table_json(o, threads, rows).dump(2) + "\n");
     files.commit();
-    if (!o.quiet && !o.heatmap.empty()) print_heatmap_gaps(o, rows);
+    if (!o.quiet && !o.heatmap.empty()) {
+        print_heatmap_gaps(o, rows);
+        const auto drawn = std::find_if(rows.begin(), rows.end(),
+                                        [](const Row& r) { return !r.heatmap_png.empty(); });
+        if (drawn != rows.end())
+            std::printf("cost pictures on one scale (%s); side by side in %s\n",
+                        scale.describe(drawn->heatmap).c_str(), mosaic_png.c_str());
+    }
     return all_within ? kExitOk : kExitDifferent;
 }
 

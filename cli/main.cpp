@@ -83,11 +83,15 @@ int main(int argc, char** argv) {
     compare_cmd->add_option("--json", compare.json_path, "Also write the table as JSON")
         ->check(non_empty());
     compare_cmd->add_flag("--quiet", compare.quiet, "Print no table");
-    compare_cmd
-        ->add_option("--heatmap", compare.heatmap,
-                     std::string("Also a cost picture per backend (") +
-                         sphereflake::kCostKinds + "), all on one colour scale, into --out-dir")
-        ->check(non_empty());
+    CLI::Option* heatmap =
+        compare_cmd
+            ->add_option("--heatmap", compare.heatmap,
+                         std::string("Also a cost picture per backend (") +
+                             sphereflake::kCostKinds +
+                             "), all on one colour scale, and all of them side by side "
+                             "(heat-KIND.png), into --out-dir")
+            ->check(non_empty());
+    add_heatmap_scale_option(*compare_cmd, heatmap, compare.heatmap_scale);
 
     DiffOptions diff;
     CLI::App* diff_cmd =

@@ -144,12 +144,25 @@ void add_render_options(CLI::App& command, RenderOptions& o) {
     command.add_flag("--count", o.count,
                      "Also count the walk's work per ray (nodes, bound and sphere tests) in a "
                      "separate, untimed pass: summary and --stats");
+    CLI::Option* heatmap =
+        command
+            .add_option("--heatmap", o.heatmap,
+                        std::string("Write a cost picture instead of the image: ") +
+                            kCostKinds +
+                            " per pixel, false colour with its scale (-o FILE.png) and raw "
+                            "values beside it (FILE.exr)")
+            ->check(non_empty());
+    add_heatmap_scale_option(command, heatmap, o.heatmap_scale);
+}
+
+void add_heatmap_scale_option(CLI::App& command, CLI::Option* heatmap, std::string& scale) {
     command
-        .add_option("--heatmap", o.heatmap,
-                    std::string("Write a cost picture instead of the image: ") + kCostKinds +
-                        " per pixel, false colour with its scale (-o FILE.png) and raw "
-                        "values beside it (FILE.exr)")
-        ->check(non_empty());
+        .add_option("--heatmap-scale", scale,
+                    "The cost picture's colour scale: linear, or log (of 1 + value), which "
+                    "keeps small costs visible beside large ones")
+        ->check(CLI::IsMember({"linear", "log"}))
+        ->needs(heatmap)
+        ->capture_default_str();
 }
 
 void parse_size(const std::string& text, View& view) {
@@ -205,18 +218,18 @@ void finish_render_options(RenderOptions& o) {
     if (scene.corner_rays && lowercase_extension(o.output) == ".pgm")
         throw UsageError("-o: a .pgm file is grey and the " + o.scene +
                          " scene's picture is in colour; use .png, .ppm, .tif or .exr");
-    // The walk's work exists only where the backend counts it (not in Embree).
-    const bool needs_counts =
-        o.count || (o.heatmap_kind && *o.heatmap_kind != CostKind::kCycles);
-    if (needs_counts && !create_backend(o.backend)->count_traversal({}, false)) {
-        if (o.count)
-            throw UsageError("--count: backend '" + o.backend +
-                             "' does not count its walk; the project's layouts do (" +
-                             counting_backend_keys() + ")");
-        throw UsageError("--heatmap " + o.heatmap + ": backend '" + o.backend +
-                         "' does not count its walk; the project's layouts do (" +
-                         counting_backend_keys() + "); --heatmap cycles works for all");
-    }
+    // The walk's work exists only where the backend counts it: the project's layouts all of
+    // it, embree-user its sphere tests, embree-spheres nothing.
+    const auto backend = create_backend(o.backend);
+    if (o.count && !backend_has_cost(*backend, CostKind::kSpheres))
+        throw UsageError("--count: backend '" + o.backend +
+                         "' counts nothing (Embree's own walk and sphere test); these do: " +
+                         counting_backend_keys(CostKind::kSpheres));
+    if (o.heatmap_kind && !backend_has_cost(*backend, *o.heatmap_kind))
+        throw UsageError(
+            "--heatmap " + o.heatmap + ": backend '" + o.backend +
+            "' does not count it; these do: " + counting_backend_keys(*o.heatmap_kind) +
+            "; --heatmap cycles works for all");
 }
 
 bool ends_with_png(const std::string& path) {
@@ -224,10 +237,10 @@ bool ends_with_png(const std::string& path) {
                                path.compare(path.size() - 4, 4, ".PNG") == 0);
 }
 
-std::string counting_backend_keys() {
+std::string counting_backend_keys(CostKind kind) {
     std::string keys;
     for (const BackendInfo& info : backend_registry())
-        if (info.create("")->count_traversal({}, false))
+        if (backend_has_cost(*info.create(""), kind))
             keys += (keys.empty() ? "" : ", ") + info.key;
     return keys;
 }

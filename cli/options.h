@@ -30,7 +30,11 @@ struct RenderOptions {
     bool count = false;   ///< --count: the walk's work, from a separate untimed pass
     std::string heatmap;  ///< --heatmap KIND: a cost picture instead of the image
     std::optional<CostKind> heatmap_kind;  ///< parsed from `heatmap`
+    std::string heatmap_scale = "linear";  ///< --heatmap-scale linear|log
 };
+
+/// Adds --heatmap-scale to `command`, bound to `scale`; it needs `heatmap` (--heatmap).
+void add_heatmap_scale_option(CLI::App& command, CLI::Option* heatmap, std::string& scale);
 
 /// A CLI11 check that refuses an empty value: `-o ""` is bad input, not "-o not given".
 const CLI::Validator& non_empty();
@@ -64,8 +68,9 @@ void finish_render_options(RenderOptions& options);
 /// True for a name ending in .png (either case).
 bool ends_with_png(const std::string& path);
 
-/// "flake-wide, skiparray, ...": the backends that count their walk (--count, --heatmap).
-std::string counting_backend_keys();
+/// "flake-wide, skiparray, ...": the backends that can give `kind` (--heatmap); with
+/// kSpheres, those that count anything at all (--count).
+std::string counting_backend_keys(CostKind kind);
 
 /// Parses "W" or "WxH" with both sides in 1..kMaxImageSide; throws CLI::ValidationError.
 void parse_size(const std::string& text, View& view);

@@ -144,15 +144,24 @@ std::string raw_values_path(const std::string& png) {
     return png.substr(0, png.size() - 4) + ".exr";
 }
 
+/// The counters as JSON; where the walk is Embree's (embree-user), what it does not count is
+/// null rather than a zero that would read as "no work".
 nlohmann::ordered_json counts_json(const TraversalCounts& c) {
     const double rays = c.rays ? double(c.rays) : 1.0;
+    const auto walk = [&](std::uint64_t v) -> nlohmann::ordered_json {
+        return c.walk_counted ? nlohmann::ordered_json(v) : nlohmann::ordered_json();
+    };
+    const auto walk_per_ray = [&](std::uint64_t v) -> nlohmann::ordered_json {
+        return c.walk_counted ? nlohmann::ordered_json(double(v) / rays)
+                              : nlohmann::ordered_json();
+    };
     nlohmann::ordered_json out = {
         {"rays", c.rays},
-        {"nodes", c.nodes},
-        {"bound_tests", c.bound_tests},
+        {"nodes", walk(c.nodes)},
+        {"bound_tests", walk(c.bound_tests)},
         {"sphere_tests", c.sphere_tests},
-        {"nodes_per_ray", double(c.nodes) / rays},
-        {"bound_tests_per_ray", double(c.bound_tests) / rays},
+        {"nodes_per_ray", walk_per_ray(c.nodes)},
+        {"bound_tests_per_ray", walk_per_ray(c.bound_tests)},
         {"sphere_tests_per_ray", double(c.sphere_tests) / rays},
     };
     if (c.packets) {
@@ -164,6 +173,13 @@ nlohmann::ordered_json counts_json(const TraversalCounts& c) {
 
 void print_counts(const TraversalCounts& c) {
     const double rays = c.rays ? double(c.rays) : 1.0;
+    if (!c.walk_counted) {
+        std::printf(
+            "  work        %.2f sphere tests per ray (Embree's walk: nodes and bound "
+            "tests not counted)\n",
+            double(c.sphere_tests) / rays);
+        return;
+    }
     std::printf("  work        %.2f nodes, %.2f bound tests, %.2f sphere tests per ray",
                 double(c.nodes) / rays, double(c.bound_tests) / rays,
                 double(c.sphere_tests) / rays);
@@ -178,8 +194,10 @@ int run_heatmap(const RenderOptions& o, OutputFiles& files, const Backend& backe
     progress.stage(o.backend + ": tracing the cost of every pixel");
     const CostMap map = cost_map(backend, o.view, *o.heatmap_kind);
     progress.stage(o.backend + ": writing " + o.output);
+    const CostScale scale{map.scale_top(), o.heatmap_scale == "log"};
+    const CostPanel panel{&map, o.backend + ", level " + std::to_string(o.level)};
     files.write(
-        o.output, [&](const std::string& t) { write_cost_png(map, map.scale_top(), t); },
+        o.output, [&](const std::string& t) { write_cost_png(panel, scale, t); },
         [&](const std::string& t) { verify_image_file(t, map.width, cost_png_height(map)); });
     files.write(
         exr, [&](const std::string& t) { write_cost_exr(map, t); },
@@ -191,6 +209,7 @@ int run_heatmap(const RenderOptions& o, OutputFiles& files, const Backend& backe
         nlohmann::ordered_json stats = run_json(o, threads, backend.stats(), backend.isa());
         stats["heatmap"] = o.heatmap;
         stats["unit"] = map.unit();
+        stats["scale"] = {{"top", scale.top}, {"log", scale.log}};
         stats["max"] = map.max();
         stats["mean"] = mean;
         add_memory_and_output(stats, o, backend.stats());
@@ -202,10 +221,10 @@ int run_heatmap(const RenderOptions& o, OutputFiles& files, const Backend& backe
     if (!o.quiet)
         std::printf(
             "sphereflake render --heatmap %s: level %d, %dx%d, %d spp, backend %s\n"
-            "  %s: max %.6g, mean %.6g\n  wrote       %s, %s\n",
+            "  %s: max %.6g, mean %.6g\n  scale       %s\n  wrote       %s, %s\n",
             o.heatmap.c_str(), o.level, o.view.width, o.view.height, o.view.spp,
-            o.backend.c_str(), map.unit().c_str(), double(map.max()), mean, o.output.c_str(),
-            exr.c_str());
+            o.backend.c_str(), map.unit().c_str(), double(map.max()), mean,
+            scale.describe(map).c_str(), o.output.c_str(), exr.c_str());
     return kExitOk;
 }
 

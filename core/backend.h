@@ -45,10 +45,14 @@ struct TraversalCounts {
     std::uint64_t bound_tests = 0;   ///< ray-bound tests (lanes of a wide test each count)
     std::uint64_t packets = 0;       ///< packets walked (0 for one-ray walks)
     std::uint64_t packet_nodes = 0;  ///< node visits counted once per packet
+    /// False where the walk is not the project's (embree-user: Embree walks, our callbacks
+    /// test the spheres): only `rays` and `sphere_tests` are counted, the rest is unknown.
+    bool walk_counted = true;
 
     TraversalCounts& operator+=(const TraversalCounts& o) {
         rays += o.rays, nodes += o.nodes, sphere_tests += o.sphere_tests;
         bound_tests += o.bound_tests, packets += o.packets, packet_nodes += o.packet_nodes;
+        walk_counted = walk_counted && o.walk_counted;
         return *this;
     }
 };
@@ -74,7 +78,7 @@ class Backend {
     virtual std::string isa() const { return ""; }
 
     /// The work closest-hit (or any-hit) queries on `rays` take; nullopt where the backend
-    /// cannot count it (Embree does not say).
+    /// cannot count it (embree-spheres: Embree's walk and sphere test say nothing).
     virtual std::optional<TraversalCounts> count_traversal(std::span<const Ray> /*rays*/,
                                                            bool /*any_hit*/) const {
         return std::nullopt;

@@ -17,6 +17,7 @@ std::optional<CostKind> parse_cost_kind(std::string_view text) {
     if (text == "cycles") return CostKind::kCycles;
     if (text == "nodes") return CostKind::kNodes;
     if (text == "tests") return CostKind::kTests;
+    if (text == "spheres") return CostKind::kSpheres;
     return std::nullopt;
 }
 
@@ -28,6 +29,8 @@ const char* to_string(CostKind kind) {
             return "nodes";
         case CostKind::kTests:
             return "tests";
+        case CostKind::kSpheres:
+            return "spheres";
     }
     return "?";
 }
@@ -51,12 +54,20 @@ double CostMap::mean() const {
 }
 
 std::string CostMap::unit() const {
-    return kind == CostKind::kCycles ? "TSC cycles per pixel"
-                                     : std::string(to_string(kind)) + " per pixel";
+    switch (kind) {
+        case CostKind::kCycles:
+            return "TSC cycles per pixel";
+        case CostKind::kSpheres:
+            return "sphere tests per pixel";
+        default:
+            return std::string(to_string(kind)) + " per pixel";
+    }
 }
 
 bool backend_has_cost(const Backend& backend, CostKind kind) {
-    return kind == CostKind::kCycles || backend.count_traversal({}, false).has_value();
+    if (kind == CostKind::kCycles) return true;
+    const auto counts = backend.count_traversal({}, false);
+    return counts && (kind == CostKind::kSpheres || counts->walk_counted);
 }
 
 namespace {
@@ -105,7 +116,9 @@ CostMap cost_map(const Backend& backend, const View& view, CostKind kind) {
     if (!backend_has_cost(backend, kind))
         throw std::invalid_argument(std::string("this backend does not count its walk, so it "
                                                 "has no '") +
-                                    to_string(kind) + "' picture; 'cycles' works for all");
+                                    to_string(kind) +
+                                    "' picture; 'cycles' works for all, 'spheres' for "
+                                    "embree-user too");
     CostMap map{view.width, view.height, kind,
                 std::vector<float>(std::size_t(view.width) * std::size_t(view.height))};
     const Camera camera(view);
@@ -116,8 +129,9 @@ CostMap cost_map(const Backend& backend, const View& view, CostKind kind) {
             double cost = double(cycles);
             if (kind != CostKind::kCycles) {
                 const TraversalCounts c = tracer.counts();
-                cost = kind == CostKind::kNodes ? double(c.nodes)
-                                                : double(c.bound_tests + c.sphere_tests);
+                cost = kind == CostKind::kNodes   ? double(c.nodes)
+                       : kind == CostKind::kTests ? double(c.bound_tests + c.sphere_tests)
+                                                  : double(c.sphere_tests);
             }
             map.value[std::size_t(row) * std::size_t(view.width) + std::size_t(column)] =
                 float(cost);

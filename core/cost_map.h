@@ -14,15 +14,16 @@
 namespace sphereflake {
 
 enum class CostKind {
-    kCycles,  ///< time-stamp-counter cycles to trace the pixel's primary and shadow rays
-    kNodes,   ///< nodes (or families) visited by them
-    kTests,   ///< bound tests and sphere tests made for them
+    kCycles,   ///< time-stamp-counter cycles to trace the pixel's primary and shadow rays
+    kNodes,    ///< nodes (or families) visited by them
+    kTests,    ///< bound tests and sphere tests made for them
+    kSpheres,  ///< sphere tests alone: the one counter embree-user's callbacks give too
 };
 
-/// "cycles", "nodes", "tests"; nullopt for anything else.
+/// "cycles", "nodes", "tests", "spheres"; nullopt for anything else.
 std::optional<CostKind> parse_cost_kind(std::string_view text);
 const char* to_string(CostKind kind);
-inline constexpr const char* kCostKinds = "cycles, nodes, tests";
+inline constexpr const char* kCostKinds = "cycles, nodes, tests, spheres";
 
 /// One value per pixel, row-major, first row at the top.
 struct CostMap {
@@ -35,11 +36,12 @@ struct CostMap {
     /// The top of a picture's colour scale: the maximum for work; for cycles the 99.5th
     /// percentile, since a pixel whose thread was preempted costs a thousand others.
     float scale_top() const;
-    /// "TSC cycles per pixel", "nodes per pixel", "tests per pixel".
+    /// "TSC cycles per pixel", "nodes per pixel", "tests per pixel", "sphere tests per pixel".
     std::string unit() const;
 };
 
-/// True when `backend` can give `kind` (cycles: always; work: where it counts its walk).
+/// True when `backend` can give `kind`: cycles always; sphere tests where it counts them
+/// (embree-user too); nodes and tests where it counts its whole walk.
 bool backend_has_cost(const Backend& backend, CostKind kind);
 
 /// Traces the default view pixel by pixel (its samples as one batch, then their shadow rays

@@ -73,6 +73,10 @@ add_test(NAME Report.PlainBenchJsonIsReportedOrRefused
 add_test(NAME Install.AConsumerProjectBuildsAgainstThePackage
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/install_consumer.sh
         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# Every fenced shell command of README.md and docs/ runs as written, at small sizes.
+add_test(NAME Docs.EveryFencedCommandRunsAsWritten
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/doc_commands.py
+        ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 # The generated docs (docs/performance.md, README.md's table) are what their run gives.
 add_test(NAME Report.DocsAgreeWithTheirRun
     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/report.py --check)

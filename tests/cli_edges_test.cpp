@@ -100,7 +100,7 @@ TEST_F(CliEdges, AStandardOutputThatCannotBeWrittenIsAFailure) {
 
 TEST_F(CliEdges, ACountRefusalNamesOnlyWhatCounts) {
     const CliRun run =
-        run_cli(dir_, plus(kSmallRender, {"--backend", "embree-user", "--count"}));
+        run_cli(dir_, plus(kSmallRender, {"--backend", "embree-spheres", "--count"}));
     EXPECT_EQ(run.exit_code, 2);
     EXPECT_NE(run.err.find("--count"), std::string::npos) << run.err;
     EXPECT_EQ(run.err.find("--heatmap"), std::string::npos) << run.err;

@@ -1,9 +1,12 @@
 // The Embree backends against the skip array: user geometry to the bit, built-in spheres
 // within a measured tolerance.
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "backends/registry.h"
+#include "tests/random_rays.h"
 #include "tests/test_support.h"
 
 namespace sphereflake {
@@ -39,6 +42,31 @@ TEST(Embree, BuiltInSpheresWithinATenthOfAPercentOfSkipArray) {
                     n, ours.mean.size());
         EXPECT_LE(n, ours.mean.size() / 1000) << "level " << level;
     }
+}
+
+// embree-user's callbacks count the sphere tests they make, on every query path: at least
+// one per hit, none for a ray that meets no sphere's box.
+TEST(Embree, UserGeometryCountsItsSphereTests) {
+    const std::vector<Ray> rays =
+        test::random_rays(test::RayOrigins::kOutside, 500, 20261219, 4);
+    const std::vector<Ray> away(1, Ray{{0, 0, 4}, {0, 0, 1}});
+    for (const char* spec :
+         {"embree-user:path=1", "embree-user:path=8", "embree-user:path=stream"}) {
+        const auto backend = test::build_backend(spec, 4);
+        std::vector<Hit> hits(rays.size());
+        backend->intersect(rays, hits);
+        const auto hit_count =
+            std::count_if(hits.begin(), hits.end(), [](const Hit& h) { return h.hit(); });
+        const auto counts = backend->count_traversal(rays, false);
+        ASSERT_TRUE(counts.has_value()) << spec;
+        EXPECT_FALSE(counts->walk_counted);
+        EXPECT_EQ(counts->rays, rays.size());
+        EXPECT_GE(counts->sphere_tests, std::uint64_t(hit_count)) << spec;
+        EXPECT_LT(counts->sphere_tests, rays.size() * backend->stats().sphere_count) << spec;
+        EXPECT_GT(backend->count_traversal(rays, true)->sphere_tests, 0u) << spec;
+        EXPECT_EQ(backend->count_traversal(away, false)->sphere_tests, 0u) << spec;
+    }
+    EXPECT_FALSE(test::build_backend("embree-spheres", 3)->count_traversal(rays, false));
 }
 
 TEST(Embree, OptionsAreCheckedAndListed) {

@@ -63,8 +63,11 @@ TEST_F(HeatmapCli, WhatCannotBeDrawnIsRefusedBeforeAnythingIsWritten) {
     fs::create_directory(empty);
     for (const std::vector<std::string>& args :
          {std::vector<std::string>{"render", "--backend", "embree-user", "--heatmap", "nodes"},
-          {"render", "--backend", "embree-user", "--count"},
+          {"render", "--backend", "embree-spheres", "--count"},
+          {"render", "--backend", "embree-spheres", "--heatmap", "spheres"},
           {"render", "--heatmap", "time"},
+          {"render", "--heatmap", "nodes", "--heatmap-scale", "sqrt"},
+          {"render", "--heatmap-scale", "log"},
           {"render", "--heatmap", "nodes", "-o", "n.exr"}}) {
         const CliRun run = run_cli(empty, args);
         EXPECT_EQ(run.exit_code, 2) << args.back();
@@ -82,6 +85,35 @@ TEST_F(HeatmapCli, CompareDrawsEveryBackendThatHasTheKindOnOneScale) {
     EXPECT_TRUE(fs::exists(dir_ / "out" / "skiparray-heat-nodes.exr"));
     EXPECT_FALSE(fs::exists(dir_ / "out" / "embree-user-heat-nodes.png"));
     EXPECT_NE(run.out.find("no nodes picture for embree-user"), std::string::npos) << run.out;
+    // All that were drawn, side by side on the stated scale.
+    OIIO::ImageBuf mosaic((dir_ / "out" / "heat-nodes.png").string());
+    ASSERT_TRUE(mosaic.read()) << mosaic.geterror();
+    EXPECT_EQ(mosaic.spec().width, 2 * 32 + 8);
+    EXPECT_NE(run.out.find("cost pictures on one scale (nodes per pixel, linear, 0 to "),
+              std::string::npos)
+        << run.out;
+}
+
+// embree-user's callbacks are the project's code: they count their sphere tests, and what
+// Embree's walk does is said to be uncounted (null), not zero.
+TEST_F(HeatmapCli, EmbreeUserCountsItsSphereTestsAndNotEmbreesWalk) {
+    const CliRun run = run_cli(dir_, {"render", "--level", "4", "--size", "32", "--backend",
+                                      "embree-user", "--count", "--stats", "s.json"});
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.out.find("nodes and bound tests not counted"), std::string::npos) << run.out;
+    const auto counts = nlohmann::json::parse(read_text(dir_ / "s.json"))["counts"];
+    EXPECT_GT(counts["sphere_tests_per_ray"].get<double>(), 0.0);
+    EXPECT_TRUE(counts["nodes"].is_null());
+    EXPECT_TRUE(counts["bound_tests_per_ray"].is_null());
+
+    const CliRun heat = run_cli(dir_, {"compare", "--level", "4", "--size", "32", "--backends",
+                                       "flake-wide,bvh8,embree-user", "--heatmap", "spheres",
+                                       "--heatmap-scale", "log", "--out-dir", "out"});
+    ASSERT_EQ(heat.exit_code, 0) << heat.err;
+    for (const char* key : {"flake-wide", "bvh8", "embree-user"})
+        EXPECT_TRUE(fs::exists(dir_ / "out" / (std::string(key) + "-heat-spheres.exr"))) << key;
+    EXPECT_NE(heat.out.find("sphere tests per pixel, log scale"), std::string::npos)
+        << heat.out;
 }
 
 }  // namespace

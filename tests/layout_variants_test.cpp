@@ -98,7 +98,10 @@ TEST(Counters, EveryBackendThatCountsCountsItsBoundTests) {
         const auto backend = test::build_backend(info.key, 3);
         const auto counts = backend->count_traversal(rays, false);
         if (!counts) continue;
-        const bool has_bounds = info.key.rfind("bruteforce", 0) != 0;
+        // embree-user's callbacks count their sphere tests; Embree's walk is not counted.
+        EXPECT_EQ(counts->walk_counted, info.key != "embree-user") << info.key;
+        const bool has_bounds =
+            info.key.rfind("bruteforce", 0) != 0 && info.key != "embree-user";
         EXPECT_EQ(counts->bound_tests > 0, has_bounds) << info.key;
         EXPECT_GT(counts->sphere_tests, 0u) << info.key;
     }

@@ -25,6 +25,19 @@ struct UserGeometry {
     const glm::vec4* spheres;
 };
 
+/// Embree's context with a place for the callbacks to count their sphere tests: every query
+/// passes one, with `sphere_tests` null except in count_sphere_tests(), so the timed walk pays
+/// one predictable branch per callback.
+struct CountingContext {
+    RTCIntersectContext context;  // first, so Embree's pointer to it is one to this
+    std::uint64_t* sphere_tests;
+};
+
+void count_test(const RTCIntersectContext* context) {
+    if (std::uint64_t* tests = reinterpret_cast<const CountingContext*>(context)->sphere_tests)
+        ++*tests;
+}
+
 // Bounds rounded outwards, so that a float box holds the float sphere.
 void user_bounds(const RTCBoundsFunctionArguments* args) {
     const glm::vec4& s =
@@ -55,6 +68,7 @@ void user_intersect(const RTCIntersectFunctionNArguments* args) {
     RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
     for (unsigned i = 0; i < args->N; ++i) {
         if (!args->valid[i] || args->primID == RTCRayN_id(ray, args->N, i)) continue;
+        count_test(args->context);
         const float t = user_hit(args->geometryUserPtr, args->primID, ray, args->N, i);
         float& tfar = RTCRayN_tfar(ray, args->N, i);
         // Nearest first, then the lowest id, as a depth-first walk in id order decides.
@@ -76,6 +90,7 @@ void user_intersect(const RTCIntersectFunctionNArguments* args) {
 void user_occluded(const RTCOccludedFunctionNArguments* args) {
     for (unsigned i = 0; i < args->N; ++i) {
         if (!args->valid[i] || args->primID == RTCRayN_id(args->ray, args->N, i)) continue;
+        count_test(args->context);
         const float t = user_hit(args->geometryUserPtr, args->primID, args->ray, args->N, i);
         float& tfar = RTCRayN_tfar(args->ray, args->N, i);
         if (t < tfar) tfar = -INFINITY;  // Embree's mark for "occluded"
@@ -188,11 +203,11 @@ EmbreeScene::~EmbreeScene() {
 
 namespace {
 
-RTCIntersectContext coherent_context() {
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
-    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // tiles of neighbouring rays
-    return context;
+CountingContext coherent_context(std::uint64_t* sphere_tests) {
+    CountingContext counting{{}, sphere_tests};
+    rtcInitIntersectContext(&counting.context);
+    counting.context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // tiles of neighbouring rays
+    return counting;
 }
 
 RTCRayHit to_rtc_rayhit(const FloatRay& r) {
@@ -255,8 +270,10 @@ void occluded_packets(std::span<const FloatRay> rays, std::span<std::uint8_t> ou
 
 }  // namespace
 
-void EmbreeScene::intersect(std::span<const FloatRay> rays, std::span<EmbreeAnswer> out) const {
-    RTCIntersectContext context = coherent_context();
+void EmbreeScene::intersect(std::span<const FloatRay> rays, std::span<EmbreeAnswer> out,
+                            std::uint64_t* sphere_tests) const {
+    CountingContext counting = coherent_context(sphere_tests);
+    RTCIntersectContext& context = counting.context;
     RTCScene scene = impl_->scene;
     switch (impl_->path) {
         case EmbreeOptions::Path::kSingle:
@@ -293,8 +310,10 @@ void EmbreeScene::intersect(std::span<const FloatRay> rays, std::span<EmbreeAnsw
     impl_->check();
 }
 
-void EmbreeScene::occluded(std::span<const FloatRay> rays, std::span<std::uint8_t> out) const {
-    RTCIntersectContext context = coherent_context();
+void EmbreeScene::occluded(std::span<const FloatRay> rays, std::span<std::uint8_t> out,
+                           std::uint64_t* sphere_tests) const {
+    CountingContext counting = coherent_context(sphere_tests);
+    RTCIntersectContext& context = counting.context;
     RTCScene scene = impl_->scene;
     switch (impl_->path) {
         case EmbreeOptions::Path::kSingle:

@@ -36,10 +36,14 @@ class EmbreeScene {
     EmbreeScene(const EmbreeScene&) = delete;
     EmbreeScene& operator=(const EmbreeScene&) = delete;
 
-    /// Closest hits of traceable float rays, by the query path the options chose.
-    void intersect(std::span<const FloatRay> rays, std::span<EmbreeAnswer> out) const;
-    /// Any-hit answers (1 = occluded) of traceable float rays.
-    void occluded(std::span<const FloatRay> rays, std::span<std::uint8_t> out) const;
+    /// Closest hits of traceable float rays, by the query path the options chose. With
+    /// `sphere_tests`, user geometry's callbacks add their sphere tests to it (built-in
+    /// spheres count nothing).
+    void intersect(std::span<const FloatRay> rays, std::span<EmbreeAnswer> out,
+                   std::uint64_t* sphere_tests = nullptr) const;
+    /// Any-hit answers (1 = occluded) of traceable float rays; `sphere_tests` as above.
+    void occluded(std::span<const FloatRay> rays, std::span<std::uint8_t> out,
+                  std::uint64_t* sphere_tests = nullptr) const;
 
     /// Bytes Embree reports for its BVH and buffers (device memory monitor).
     std::uint64_t memory_bytes() const;

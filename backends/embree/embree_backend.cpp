@@ -121,6 +121,25 @@ void EmbreeBackend<G>::occluded(std::span<const Ray> rays,
     for (std::size_t m = 0; m < answers.size(); ++m) blocked[batch.source[m]] = answers[m];
 }
 
+template <EmbreeGeometry G>
+std::optional<TraversalCounts> EmbreeBackend<G>::count_traversal(std::span<const Ray> rays,
+                                                                 bool any_hit) const {
+    if (G != EmbreeGeometry::kUser) return std::nullopt;
+    TraversalCounts counts;
+    counts.rays = rays.size();
+    counts.walk_counted = false;
+    if (rays.empty()) return counts;
+    const FloatBatch batch(rays);
+    if (any_hit) {
+        std::vector<std::uint8_t> answers(batch.rays.size());
+        scene_->occluded(batch.rays, answers, &counts.sphere_tests);
+    } else {
+        std::vector<EmbreeAnswer> answers(batch.rays.size());
+        scene_->intersect(batch.rays, answers, &counts.sphere_tests);
+    }
+    return counts;
+}
+
 template class EmbreeBackend<EmbreeGeometry::kUser>;
 template class EmbreeBackend<EmbreeGeometry::kSpheres>;
 

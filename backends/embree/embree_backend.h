@@ -49,6 +49,10 @@ class EmbreeBackend final : public Backend {
 
     void intersect(std::span<const Ray> rays, std::span<Hit> hits) const override;
     void occluded(std::span<const Ray> rays, std::span<std::uint8_t> blocked) const override;
+    /// embree-user: the sphere tests its callbacks make (Embree's walk is not counted, so
+    /// walk_counted is false); embree-spheres: nullopt.
+    std::optional<TraversalCounts> count_traversal(std::span<const Ray> rays,
+                                                   bool any_hit) const override;
 
   private:
     BuildStats build_structure(const FlakeLayout& layout) override;

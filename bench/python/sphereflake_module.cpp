@@ -79,7 +79,11 @@ void in_batches(std::size_t n, int threads, Body&& body) {
 
 py::dict counts_dict(const TraversalCounts& c) {
     py::dict d;
-    d["rays"] = c.rays, d["nodes"] = c.nodes, d["bound_tests"] = c.bound_tests;
+    // What Embree's own walk (embree-user) does not count is None, not 0.
+    const auto walk = [&](std::uint64_t v) {
+        return c.walk_counted ? py::object(py::int_(v)) : py::none();
+    };
+    d["rays"] = c.rays, d["nodes"] = walk(c.nodes), d["bound_tests"] = walk(c.bound_tests);
     d["sphere_tests"] = c.sphere_tests, d["packets"] = c.packets;
     d["packet_nodes"] = c.packet_nodes;
     return d;
@@ -241,7 +245,8 @@ PYBIND11_MODULE(sphereflake, m) {
              "True where anything lies on each ray's segment.")
         .def("count", &PyBackend::count, py::arg("origins"), py::arg("directions"),
              py::arg("any_hit") = false, py::arg("tfar") = py::none(),
-             "The walk's counters over the rays (docs/layouts.md); None for Embree.")
+             "The walk's counters over the rays (docs/layouts.md): None for embree-spheres; "
+             "embree-user counts sphere tests only (nodes, bound_tests None).")
         .def_property_readonly("stats", &PyBackend::stats, "The structure: dict.");
     m.def("render", &render_to_arrays, py::arg("backend"), py::arg("scene") = "2005",
           py::arg("width") = 256, py::arg("height") = 256, py::arg("spp") = 4,
