@@ -37,7 +37,6 @@
 #include "backends/registry.h"
 #include "bench/bench_context.h"
 #include "bench/bench_rays.h"
-#include "core/blas_threads.h"
 #include "core/flake.h"
 #include "core/scene_renderer.h"
 
@@ -320,7 +319,6 @@ void register_benchmarks() {
 }  // namespace sphereflake::bench
 
 int main(int argc, char** argv) {
-    sphereflake::stop_idle_blas_threads();  // they would take a core from the first runs
     namespace sb = sphereflake::bench;
     // Our one flag, taken out before Google Benchmark reads the rest.
     int kept = 1;

@@ -10,7 +10,6 @@
 #include "cli/exit_codes.h"
 #include "cli/standard_streams.h"
 #include "core/atomic_file.h"
-#include "core/blas_threads.h"
 #include "core/temporary_registry.h"
 #include "sphereflake_version.h"
 
@@ -52,7 +51,6 @@ int run_command(const Command& command) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    sphereflake::stop_idle_blas_threads();  // they would take a core from the render
     sphereflake::handle_stop_signals();
     CLI::App app("sphereflake " SPHEREFLAKE_VERSION
                  ": render the classic sphereflake with interchangeable backends",

@@ -17,18 +17,14 @@
 #include "core/atomic_file.h"
 #include "core/cost_image.h"
 #include "core/cost_map.h"
+#include "core/image_codec.h"
 #include "core/image_io.h"
+#include "core/memory.h"
 #include "core/renderer.h"
 #include "core/scene_renderer.h"
 
 namespace sphereflake::cli {
 namespace {
-
-std::uint64_t peak_rss_bytes() {
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return static_cast<std::uint64_t>(usage.ru_maxrss) * 1024;
-}
 
 /// The rays by kind, as SPD's table counts them, in total and per depth (the eye ray is
 /// depth 1).
@@ -71,7 +67,9 @@ void add_memory_and_output(nlohmann::ordered_json& stats, const RenderOptions& o
     stats["memory_bytes"] = build.memory_bytes;
     stats["bytes_per_sphere"] = double(build.memory_bytes) / double(build.sphere_count);
     stats["nodes"] = build.node_count;
-    stats["peak_rss_bytes"] = peak_rss_bytes();
+    stats["peak_rss_bytes"] = peak_resident_bytes();
+    // The same peak before the image module was loaded: the program and its scene alone.
+    stats["peak_rss_before_images_bytes"] = peak_resident_bytes_before_images();
     stats["output"] = o.output;
 }
 

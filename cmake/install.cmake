@@ -16,6 +16,8 @@ set_target_properties(sphereflake_core PROPERTIES EXPORT_NAME core)
 set_target_properties(sphereflake_backends PROPERTIES EXPORT_NAME backends)
 install(TARGETS ${sphereflake_libraries} EXPORT sphereflake_targets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# The image module, where core/image_codec.cpp looks for it (relative to BINDIR, or here).
+install(TARGETS sphereflake_image_io LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/sphereflake)
 foreach(program sphereflake sphereflake_bench)
     if(TARGET ${program})
         install(TARGETS ${program} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,4 +10,7 @@ namespace sphereflake {
 /// set; nullopt where neither can be read.
 std::optional<std::uint64_t> available_memory_bytes();
 
+/// The process's peak resident memory so far (getrusage's ru_maxrss), in bytes.
+std::uint64_t peak_resident_bytes();
+
 }  // namespace sphereflake

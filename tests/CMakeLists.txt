@@ -17,8 +17,6 @@ add_executable(sphereflake_test
     cli_test.cpp
     compare_test.cpp
     conformance_test.cpp
-    cost_map_test.cpp
-    diff_gate_test.cpp
     embree_test.cpp
     flake_procedural_test.cpp
     flake_wide_test.cpp
@@ -29,7 +27,6 @@ add_executable(sphereflake_test
     export_test.cpp
     balls_scene_test.cpp
     heatmap_cli_test.cpp
-    image_io_test.cpp
     large_array_test.cpp
     layout_variants_test.cpp
     output_integrity_test.cpp
@@ -41,8 +38,7 @@ add_executable(sphereflake_test
     random_rays.cpp
     test_support.cpp)
 target_link_libraries(sphereflake_test PRIVATE
-    sphereflake::backends OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
-    GTest::gtest GTest::gtest_main)
+    sphereflake::backends nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_definitions(sphereflake_test PRIVATE
     SPHEREFLAKE_REFERENCE_DIR="${SPHEREFLAKE_REFERENCE_DIR}"
     SPHEREFLAKE_CLI="$<TARGET_FILE:sphereflake>"
@@ -50,6 +46,28 @@ target_compile_definitions(sphereflake_test PRIVATE
     SPHEREFLAKE_VERSION_TEXT="${PROJECT_VERSION}")
 add_dependencies(sphereflake_test sphereflake sphereflake_bench)
 gtest_discover_tests(sphereflake_test DISCOVERY_TIMEOUT 60)
+
+# The tests that check image files with OpenImageIO itself (an independent reader, and a
+# writer of the odd files the program must refuse) are a binary of their own: linking
+# OpenImageIO costs each test process half a second (core/image_codec.h), so the rest of the
+# suite does not.
+add_executable(sphereflake_image_test
+    cost_map_test.cpp
+    diff_gate_test.cpp
+    image_io_test.cpp
+    cli_runner.cpp
+    random_rays.cpp
+    test_support.cpp)
+target_link_libraries(sphereflake_image_test PRIVATE
+    sphereflake::backends OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
+    GTest::gtest GTest::gtest_main)
+target_compile_definitions(sphereflake_image_test PRIVATE
+    SPHEREFLAKE_REFERENCE_DIR="${SPHEREFLAKE_REFERENCE_DIR}"
+    SPHEREFLAKE_CLI="$<TARGET_FILE:sphereflake>"
+    SPHEREFLAKE_BENCH="$<TARGET_FILE:sphereflake_bench>"
+    SPHEREFLAKE_VERSION_TEXT="${PROJECT_VERSION}")
+add_dependencies(sphereflake_image_test sphereflake sphereflake_bench)
+gtest_discover_tests(sphereflake_image_test DISCOVERY_TIMEOUT 60)
 
 # The ISA variants hold only their own ISA's instructions, whatever SPHEREFLAKE_NATIVE says
 # (backends/common/isa_variants.cmake).

@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include <OpenImageIO/imagebuf.h>
 #include <gtest/gtest.h>
 #include <tbb/info.h>
 #include <nlohmann/json.hpp>
 
 #include "backends/common/isa.h"
 #include "backends/registry.h"
+#include "core/image_io.h"
 #include "tests/cli_runner.h"
 #include "tests/test_support.h"
 
@@ -127,9 +127,9 @@ TEST_F(CliTest, BallsSceneRendersColourAndCountsRaysByKind) {
     EXPECT_NE(run.out.find("scene balls"), std::string::npos) << run.out;
     EXPECT_NE(run.out.find("reflected"), std::string::npos) << run.out;
     int width = 0, height = 0;
-    const OIIO::ImageSpec spec = OIIO::ImageBuf((dir_ / "b.png").string()).spec();
-    EXPECT_EQ(spec.nchannels, 3);
-    width = spec.width, height = spec.height;
+    const PixelFile picture = read_pixel_file((dir_ / "b.png").string());
+    EXPECT_EQ(picture.channels, 3);
+    width = picture.width, height = picture.height;
     EXPECT_EQ(width, 40);
     EXPECT_EQ(height, 24);
     const auto stats = nlohmann::json::parse(read_text(dir_ / "s.json"));

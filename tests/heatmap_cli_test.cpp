@@ -2,10 +2,10 @@
 
 #include <filesystem>
 
-#include <OpenImageIO/imagebuf.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/image_io.h"
 #include "tests/cli_runner.h"
 #include "tests/test_support.h"
 
@@ -42,10 +42,9 @@ TEST_F(HeatmapCli, RenderWritesTheCostPictureAndItsRawValues) {
                                       "tests", "-o", "t.png"});
     ASSERT_EQ(run.exit_code, 0) << run.err;
     ASSERT_TRUE(fs::exists(dir_ / "t.png"));
-    OIIO::ImageBuf raw((dir_ / "t.exr").string());
-    ASSERT_TRUE(raw.read(0, 0, true, OIIO::TypeDesc::FLOAT)) << raw.geterror();
-    EXPECT_EQ(raw.spec().width, 40);
-    EXPECT_EQ(raw.spec().height, 24);
+    const PixelFile raw = read_pixel_file((dir_ / "t.exr").string());
+    EXPECT_EQ(raw.width, 40);
+    EXPECT_EQ(raw.height, 24);
     EXPECT_FALSE(fs::exists(dir_ / "flake.png"));  // the picture replaces the image
     EXPECT_TRUE(test::temporaries_in(dir_).empty());
 
@@ -86,9 +85,7 @@ TEST_F(HeatmapCli, CompareDrawsEveryBackendThatHasTheKindOnOneScale) {
     EXPECT_FALSE(fs::exists(dir_ / "out" / "embree-user-heat-nodes.png"));
     EXPECT_NE(run.out.find("no nodes picture for embree-user"), std::string::npos) << run.out;
     // All that were drawn, side by side on the stated scale.
-    OIIO::ImageBuf mosaic((dir_ / "out" / "heat-nodes.png").string());
-    ASSERT_TRUE(mosaic.read()) << mosaic.geterror();
-    EXPECT_EQ(mosaic.spec().width, 2 * 32 + 8);
+    EXPECT_EQ(read_pixel_file((dir_ / "out" / "heat-nodes.png").string()).width, 2 * 32 + 8);
     EXPECT_NE(run.out.find("cost pictures on one scale (nodes per pixel, linear, 0 to "),
               std::string::npos)
         << run.out;

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include <OpenImageIO/imagebuf.h>
+#include "core/image_io.h"
 
 #include "backends/registry.h"
 #include "core/renderer.h"
@@ -35,15 +35,12 @@ Image render_with(const std::string& key, int level, const View& view) {
 
 std::vector<int> read_grey_levels(const std::string& path, int full_scale, int* width,
                                   int* height) {
-    OIIO::ImageBuf buffer(path);
-    if (!buffer.read(0, 0, true, OIIO::TypeDesc::FLOAT))
-        throw std::runtime_error("cannot read " + path + ": " + buffer.geterror());
-    const OIIO::ImageSpec& spec = buffer.spec();
-    if (width) *width = spec.width;
-    if (height) *height = spec.height;
-    std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height);
-    buffer.get_pixels(OIIO::ROI(0, spec.width, 0, spec.height, 0, 1, 0, 1),
-                      OIIO::TypeDesc::FLOAT, pixels.data());
+    const PixelFile file = read_pixel_file(path);
+    if (width) *width = file.width;
+    if (height) *height = file.height;
+    std::vector<float> pixels(static_cast<std::size_t>(file.width) * file.height);
+    for (std::size_t i = 0; i < pixels.size(); ++i)
+        pixels[i] = file.values[i * static_cast<std::size_t>(file.channels)];
     // OpenImageIO hands back value / full scale, after a round trip through its own integer
     // type; rounding recovers the integer exactly.
     std::vector<int> levels(pixels.size());
