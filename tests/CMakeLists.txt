@@ -6,6 +6,20 @@ include(GoogleTest)
 # $SPHEREFLAKE_REFERENCE_DIR at run time to use another copy.
 set(SPHEREFLAKE_REFERENCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+# A GoogleTest binary of the suite: the libraries, the paths it runs, its tests discovered.
+# Extra arguments are more libraries to link.
+function(sphereflake_test_binary target)
+    target_link_libraries(${target} PRIVATE sphereflake::backends nlohmann_json::nlohmann_json
+        GTest::gtest GTest::gtest_main ${ARGN})
+    target_compile_definitions(${target} PRIVATE
+        SPHEREFLAKE_REFERENCE_DIR="${SPHEREFLAKE_REFERENCE_DIR}"
+        SPHEREFLAKE_CLI="$<TARGET_FILE:sphereflake>"
+        SPHEREFLAKE_BENCH="$<TARGET_FILE:sphereflake_bench>"
+        SPHEREFLAKE_VERSION_TEXT="${PROJECT_VERSION}")
+    add_dependencies(${target} sphereflake sphereflake_bench)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60)
+endfunction()
+
 add_executable(sphereflake_test
     blas_threads_test.cpp
     bench_smoke_test.cpp
@@ -37,15 +51,7 @@ add_executable(sphereflake_test
     skiparray_isa_test.cpp
     random_rays.cpp
     test_support.cpp)
-target_link_libraries(sphereflake_test PRIVATE
-    sphereflake::backends nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
-target_compile_definitions(sphereflake_test PRIVATE
-    SPHEREFLAKE_REFERENCE_DIR="${SPHEREFLAKE_REFERENCE_DIR}"
-    SPHEREFLAKE_CLI="$<TARGET_FILE:sphereflake>"
-    SPHEREFLAKE_BENCH="$<TARGET_FILE:sphereflake_bench>"
-    SPHEREFLAKE_VERSION_TEXT="${PROJECT_VERSION}")
-add_dependencies(sphereflake_test sphereflake sphereflake_bench)
-gtest_discover_tests(sphereflake_test DISCOVERY_TIMEOUT 60)
+sphereflake_test_binary(sphereflake_test)
 
 # The tests that check image files with OpenImageIO itself (an independent reader, and a
 # writer of the odd files the program must refuse) are a binary of their own: linking
@@ -58,16 +64,7 @@ add_executable(sphereflake_image_test
     cli_runner.cpp
     random_rays.cpp
     test_support.cpp)
-target_link_libraries(sphereflake_image_test PRIVATE
-    sphereflake::backends OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json
-    GTest::gtest GTest::gtest_main)
-target_compile_definitions(sphereflake_image_test PRIVATE
-    SPHEREFLAKE_REFERENCE_DIR="${SPHEREFLAKE_REFERENCE_DIR}"
-    SPHEREFLAKE_CLI="$<TARGET_FILE:sphereflake>"
-    SPHEREFLAKE_BENCH="$<TARGET_FILE:sphereflake_bench>"
-    SPHEREFLAKE_VERSION_TEXT="${PROJECT_VERSION}")
-add_dependencies(sphereflake_image_test sphereflake sphereflake_bench)
-gtest_discover_tests(sphereflake_image_test DISCOVERY_TIMEOUT 60)
+sphereflake_test_binary(sphereflake_image_test OpenImageIO::OpenImageIO)
 
 # The ISA variants hold only their own ISA's instructions, whatever SPHEREFLAKE_NATIVE says
 # (backends/common/isa_variants.cmake).
