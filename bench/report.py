@@ -2,8 +2,9 @@
 """Runs sphereflake_bench (or reads a saved JSON of it) and writes a report of its tables and
 plots: performance.md, performance_throughput.png, performance_build.png, summary.md (the
 README's table) and the run's JSON, into --out-dir (default build/report). Only
---update-docs writes docs/performance.md, its plots, README.md's summary and
-bench/results.json, the files the repository keeps.
+--update-docs writes docs/performance.md, its plots, README.md's summary, the figures
+docs/layouts.md quotes (between its <!-- report.py: NAME --> markers) and bench/results.json,
+the files the repository keeps; --check says whether they are what that JSON gives.
 
   /usr/bin/python3 bench/report.py                       # run levels 3-9, report to build/report
   /usr/bin/python3 bench/report.py --levels 6 8 9        # only these levels
@@ -356,7 +357,8 @@ def write(report, source, out_dir, update_docs):
     replace_file(os.path.join(out_dir, "performance.md"), write_text("\n".join(out)))
     if update_docs:
         update_readme(summary)
-        where = "docs/performance.md, its plots and README's summary"
+        update_layouts(report)
+        where = "docs/performance.md, its plots, README's summary and layouts.md's figures"
     else:
         replace_file(os.path.join(out_dir, "summary.md"), write_text(summary + "\n"))
         where = f"{shown_path(out_dir)}/: performance.md, its plots and summary.md"
@@ -401,6 +403,76 @@ def readme_summary(report, builds, traces, source):
                          (f"{build[0].median:.3f} | {build[1]:.1f}" if build else " | ") +
                          " | " + " | ".join(cells) + " |")
     return "\n".join(lines + ["", README_END])
+
+
+LAYOUTS = os.path.join(DOCS, "layouts.md")
+SNIPPET = re.compile(r"<!-- report\.py: (?P<name>[\w-]+) -->(?P<text>.*?)<!-- /report\.py -->",
+                     re.S)
+
+
+def layouts_snippets(report):
+    """The figures docs/layouts.md quotes from the run, as the sentences it quotes them in,
+    by name: written between its `<!-- report.py: NAME -->` markers."""
+    _, traces, extra, _ = parse(report)
+    w = max((w for *_, w in traces), default=1)
+    one = min((w for *_, w in traces), default=1)
+
+    def counter(backend, level, kind, name):
+        row = extra.get((backend, level, kind, one))
+        return row.get(name) if row else None
+
+    def span(values, digits):
+        values = [v for v in values if v is not None]
+        if not values:
+            return "?"
+        low, high = f"{min(values):.{digits}f}", f"{max(values):.{digits}f}"
+        return low if low == high else f"{low} to {high}"
+
+    levels = (6, 8, 9)
+
+    def ratio(level):
+        mine = traces.get(("flake-wide", level, "reflect", w))
+        theirs = faster_embree(traces, lambda e: (e, level, "reflect", w))
+        return f"{mine.median / theirs.median:.2f}x" if mine and theirs else "?"
+
+    def per_ray(backend, name, kind, at=levels):
+        return span([counter(backend, l, kind, name) for l in at], 2)
+
+    walk_levels = (6, 7, 8, 9)
+    return {
+        "work": (f"{per_ray('flake-wide', 'nodes_per_ray', 'primary', walk_levels)} families a "
+                 f"primary ray, {per_ray('flake-wide', 'nodes_per_ray', 'random', walk_levels)} "
+                 "a random one at levels 6 to 9"),
+        "reflect": (f"`flake-wide` traces them at {', '.join(ratio(l) for l in levels)} the "
+                    f"rate of the faster Embree backend on {plural(w, 'thread')} at levels 6, "
+                    "8 and 9; the skip array, which has no order, tests every node on a "
+                    f"reflected ray's path ({per_ray('skiparray', 'nodes_per_ray', 'reflect')} "
+                    "nodes per ray), where the 9-ary walk visits its nearest families first "
+                    "and drops the rest once a hit is nearer "
+                    f"({per_ray('flake-wide', 'nodes_per_ray', 'reflect')} families, "
+                    f"{per_ray('flake-wide', 'bound_tests_per_ray', 'reflect')} bound and "
+                    f"{per_ray('flake-wide', 'sphere_tests_per_ray', 'reflect')} sphere tests "
+                    "per ray)"),
+    }
+
+
+def with_snippets(text, snippets):
+    """`text` with each marked snippet replaced by its sentence from `snippets`."""
+    return SNIPPET.sub(lambda m: f"<!-- report.py: {m['name']} -->"
+                       f"{snippets.get(m['name'], m['text'])}<!-- /report.py -->", text)
+
+
+def update_layouts(report):
+    with open(LAYOUTS) as f:
+        text = f.read()
+    new = with_snippets(text, layouts_snippets(report))
+
+    def write_layouts(path):
+        with open(path, "w") as f:
+            f.write(new)
+
+    if new != text:
+        replace_file(LAYOUTS, write_layouts)
 
 
 def update_readme(text):
@@ -493,11 +565,17 @@ def check_docs():
         problems.append("docs/performance.md")
     if begin < 0 or readme[begin:end + len(README_END)] != summary:
         problems.append("README.md's performance summary")
+    with open(LAYOUTS) as f:
+        layouts = f.read()
+    names = [m["name"] for m in SNIPPET.finditer(layouts)]
+    if with_snippets(layouts, layouts_snippets(report)) != layouts or \
+            set(names) != set(layouts_snippets(report)):
+        problems.append("docs/layouts.md's figures from the run")
     if problems:
         sys.exit(f"report.py --check: {' and '.join(problems)} differ from what "
                  f"{shown_path(source)} gives; rewrite them with "
                  "/usr/bin/python3 bench/report.py --json bench/results.json --update-docs")
-    print(f"report.py --check: docs/performance.md and README.md agree with "
+    print(f"report.py --check: docs/performance.md, README.md and layouts.md's figures agree with "
           f"{shown_path(source)}")
 
 

@@ -1,7 +1,6 @@
 // sphereflake render: build one backend, render the default view, write the picture.
 
-#include <sys/resource.h>
-
+#include <chrono>
 #include <cstdio>
 
 #include <tbb/global_control.h>
@@ -105,8 +104,13 @@ void print_spd_comparison(const RenderOptions& o, const RayCounts& c) {
                     &r == &rows[2] ? "\n" : "; ");
 }
 
+/// The picture's write: seconds, and how many of them loaded the image module.
+struct WriteTime {
+    double seconds = 0, module_load_seconds = 0;
+};
+
 void print_summary(const RenderOptions& o, int threads, const BuildStats& build,
-                   const RenderStats& render, const std::string& isa) {
+                   const RenderStats& render, const std::string& isa, const WriteTime& write) {
     const bool corners = find_scene(o.scene)->corner_rays;
     std::printf(
         "sphereflake render: scene %s, level %d, %dx%d, %s, backend %s%s%s, %d thread%s\n",
@@ -134,7 +138,10 @@ void print_summary(const RenderOptions& o, int threads, const BuildStats& build,
                     format_count(render.shadow_rays).c_str());
     }
     std::printf("  throughput  %.2f Mrays/s\n", render.mrays_per_second());
-    std::printf("  wrote       %s\n", o.output.c_str());
+    std::printf("  wrote       %s in %.3f s", o.output.c_str(), write.seconds);
+    if (write.module_load_seconds > 0)
+        std::printf(" (%.3f s of it loading the image module)", write.module_load_seconds);
+    std::printf("\n");
 }
 
 /// Where the raw values of a cost picture go: FILE.png -> FILE.exr.
@@ -267,16 +274,23 @@ int run_render(RenderOptions& o) {
     progress.stage(o.backend + ": writing " + o.output);
 
     // Both files are written and checked before either replaces anything.
+    const bool module_was_loaded = image_codec_loaded();
+    const auto write_start = std::chrono::steady_clock::now();
     write_image(files, result.image, o.output);
+    const WriteTime write{
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - write_start).count(),
+        module_was_loaded ? 0.0 : image_codec_load_seconds()};
     if (!o.stats_path.empty()) {
         auto stats = stats_json(o, threads, backend->stats(), result.stats, backend->isa());
+        stats["write_seconds"] = write.seconds;
+        stats["image_module_load_seconds"] = write.module_load_seconds;
         if (counts) stats["counts"] = counts_json(*counts);
         files.write_text(o.stats_path, stats.dump(2) + "\n");
     }
     files.commit();
     progress.clear();
     if (!o.quiet) {
-        print_summary(o, threads, backend->stats(), result.stats, backend->isa());
+        print_summary(o, threads, backend->stats(), result.stats, backend->isa(), write);
         if (counts) print_counts(*counts);
     }
     return kExitOk;

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <mutex>
@@ -19,6 +20,7 @@ namespace fs = std::filesystem;
 
 std::atomic<const ImageCodec*> g_codec{nullptr};
 std::atomic<std::uint64_t> g_rss_before{0};
+std::atomic<double> g_load_seconds{0};
 
 /// The folder of the file (program or shared object) this code was linked into.
 fs::path this_binary_folder() {
@@ -62,6 +64,7 @@ const ImageCodec* load() {
         std::error_code error;
         if (!fs::exists(path, error)) continue;
         g_rss_before = peak_resident_bytes();
+        const auto start = std::chrono::steady_clock::now();
         void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
         if (!handle) {
             const std::string why = dlerror();
@@ -77,6 +80,8 @@ const ImageCodec* load() {
             throw ImageModuleError("the image module " + path.string() +
                                    " is from another build of sphereflake (rebuild the "
                                    "target sphereflake_image_io)");
+        g_load_seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         return codec;  // never closed: its code is in use until the process ends
     }
     throw ImageModuleError("the image module, needed to read or write pictures, is not in " +
@@ -97,6 +102,10 @@ const ImageCodec& image_codec() {
 
 bool image_codec_loaded() {
     return g_codec.load() != nullptr;
+}
+
+double image_codec_load_seconds() {
+    return g_load_seconds.load();
 }
 
 std::uint64_t peak_resident_bytes_before_images() {

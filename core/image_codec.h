@@ -79,6 +79,10 @@ const ImageCodec& image_codec();
 /// True once image_codec() has loaded the module.
 bool image_codec_loaded();
 
+/// Wall seconds the load took (dlopen, its libraries' relocations and constructors); 0
+/// until it is loaded.
+double image_codec_load_seconds();
+
 /// The process's peak resident memory before the module was loaded (while it is not, the
 /// peak so far): the program's own memory, the scene's structure and picture included,
 /// without the image libraries' (some 130 MB of Debian's OpenImageIO and what it links).

@@ -92,7 +92,8 @@ add_test(NAME Install.AConsumerProjectBuildsAgainstThePackage
 add_test(NAME Docs.EveryFencedCommandRunsAsWritten
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/doc_commands.py
         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-# The generated docs (docs/performance.md, README.md's table) are what their run gives.
+# The generated docs (docs/performance.md, README.md's table, the figures layouts.md quotes
+# between its report.py markers) are what their run gives.
 add_test(NAME Report.DocsAgreeWithTheirRun
     COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/report.py --check)
 

@@ -5,6 +5,7 @@
 #include <sys/mount.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -96,6 +97,24 @@ TEST_F(CliEdges, AStandardOutputThatCannotBeWrittenIsAFailure) {
             << args.front() << run.err;
         EXPECT_EQ(line_count(run.err), 1u) << args.front() << "\n" << run.err;
     }
+}
+
+// Without the image module a render fails in one line that names the missing file (exit 3),
+// and nothing is written; what needs no picture still runs.
+TEST_F(CliEdges, AMissingImageModuleIsOneLineAndWritesNothing) {
+    ASSERT_EQ(setenv("SPHEREFLAKE_IMAGE_MODULE", "/nonexistent/libsphereflake_image_io.so", 1),
+              0);
+    const CliRun run = run_cli(dir_, plus(kSmallRender, {"-o", "x.png", "--stats", "s.json"}));
+    const CliRun info = run_cli(dir_, {"info", "--level", "4"});
+    unsetenv("SPHEREFLAKE_IMAGE_MODULE");
+    EXPECT_EQ(run.exit_code, 3) << run.err;
+    EXPECT_EQ(line_count(run.err), 1u) << run.err;
+    EXPECT_NE(run.err.find("/nonexistent/libsphereflake_image_io.so"), std::string::npos)
+        << run.err;
+    EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+    EXPECT_FALSE(fs::exists(dir_ / "s.json"));
+    EXPECT_TRUE(test::temporaries_in(dir_).empty());
+    EXPECT_EQ(info.exit_code, 0) << info.err;
 }
 
 TEST_F(CliEdges, ACountRefusalNamesOnlyWhatCounts) {
