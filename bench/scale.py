@@ -8,6 +8,8 @@ against the sphere count. Peak memory is the whole process's maximum resident se
 (/usr/bin/time -v), so it includes the picture and the program (about 150 MiB).
 
   /usr/bin/python3 bench/scale.py --json bench/scale.json --plot docs/scale.png
+  /usr/bin/python3 bench/scale.py --from-json bench/scale.json --plot docs/scale.png  # replot
+  /usr/bin/python3 bench/scale.py --check    # docs/scale.md's table is bench/scale.json's
 
 Levels that take long get fewer runs: --runs for levels up to 8, one run from level 9 on
 for backends whose build takes more than 10 s (Embree's, the generic BVHs).
@@ -92,16 +94,25 @@ def plot(table, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from matplotlib.ticker import FuncFormatter, LogLocator
+
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.5))
-    panels = [("build_seconds", "build s"), ("peak_bytes", "peak memory, bytes"),
-              ("render_seconds", "render s (1024², 4 spp, 2 threads)")]
-    for ax, (key, label) in zip(axes, panels):
+    panels = [("build_seconds", "build s", 1), ("peak_bytes", "peak memory, MiB", 2**20),
+              ("render_seconds", "render s (1024², 4 spp, 2 threads)", 1)]
+    # Plain numbers at 1, 2 and 5 of every decade: a log axis spanning less than a decade
+    # (memory, render seconds) otherwise shows one label or none.
+    plain = FuncFormatter(lambda v, _: f"{v:,.0f}" if v >= 10 else f"{v:g}")
+    for ax, (key, label, unit) in zip(axes, panels):
         for backend in dict.fromkeys(r["backend"] for r in table):
             rows = [r for r in table if r["backend"] == backend and r[key] > 0]
-            ax.plot([r["spheres"] for r in rows], [r[key] for r in rows], marker="o",
+            ax.plot([r["spheres"] for r in rows], [r[key] / unit for r in rows], marker="o",
                     label=backend)
         ax.set_xscale("log")
         ax.set_yscale("log")
+        if key != "build_seconds":
+            ax.yaxis.set_major_locator(LogLocator(subs=(1, 2, 5)))
+            ax.yaxis.set_major_formatter(plain)
+            ax.yaxis.set_minor_formatter(FuncFormatter(lambda *_: ""))
         ax.set_xlabel("spheres")
         ax.set_ylabel(label)
         ax.grid(True, which="both", alpha=0.3)
@@ -110,6 +121,22 @@ def plot(table, path):
     temporary = path + ".tmp.png"
     fig.savefig(temporary, dpi=110)
     os.replace(temporary, path)
+
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def check():
+    """docs/scale.md's table against bench/scale.json, the run it reports."""
+    with open(os.path.join(HERE, "scale.json")) as f:
+        table = markdown(json.load(f))
+    with open(os.path.join(HERE, "..", "docs", "scale.md")) as f:
+        doc = f.read()
+    if table not in doc:
+        sys.exit("scale.py --check: docs/scale.md's table is not what bench/scale.json gives; "
+                 "rewrite it from `bench/scale.py --from-json bench/scale.json`")
+    print("scale.py --check: docs/scale.md's table is bench/scale.json's")
+    return 0
 
 
 def main():
@@ -122,7 +149,13 @@ def main():
     parser.add_argument("--runs", type=int, default=3)
     parser.add_argument("--json", help="write the medians here")
     parser.add_argument("--plot", help="write the log-log plot here (PNG)")
+    parser.add_argument("--from-json", help="take the medians from this saved JSON instead of "
+                        "running")
+    parser.add_argument("--check", action="store_true", help="exit 1 unless docs/scale.md's "
+                        "table is what bench/scale.json gives")
     args = parser.parse_args()
+    if args.check:
+        return check()
     unknown = [b for b in args.backends if b not in DEEPEST]
     if unknown:
         sys.exit(f"scale.py: no deepest level known for {', '.join(unknown)}; "
@@ -132,7 +165,11 @@ def main():
             import matplotlib  # noqa: F401
         except ImportError:
             sys.exit("scale.py: --plot needs matplotlib (apt-get install python3-matplotlib)")
-    table = measure(args)
+    if args.from_json:
+        with open(args.from_json) as f:
+            table = json.load(f)
+    else:
+        table = measure(args)
     print(markdown(table))
     if args.json:
         temporary = args.json + ".tmp"
@@ -144,4 +181,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

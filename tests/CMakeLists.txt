@@ -92,6 +92,9 @@ add_test(NAME Install.AConsumerProjectBuildsAgainstThePackage
 add_test(NAME Docs.EveryFencedCommandRunsAsWritten
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/doc_commands.py
         ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+# docs/scale.md's table is its run's (bench/scale.json).
+add_test(NAME Docs.ScaleTableIsItsRun
+    COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/scale.py --check)
 # The generated docs (docs/performance.md, README.md's table, the figures layouts.md quotes
 # between its report.py markers) are what their run gives.
 add_test(NAME Report.DocsAgreeWithTheirRun
