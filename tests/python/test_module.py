@@ -47,6 +47,11 @@ class ModuleTest(unittest.TestCase):
         self.assertGreater(counts["nodes"], 0)
         self.assertGreater(counts["bound_tests"], 0)
         self.assertIsNone(sphereflake.Backend("embree-spheres", 3).count(origins, directions))
+        # embree-user's callbacks count their sphere tests; Embree's walk is not counted.
+        user = sphereflake.Backend("embree-user", 4).count(origins, directions)
+        self.assertGreater(user["sphere_tests"], 0)
+        self.assertIsNone(user["nodes"])
+        self.assertIsNone(user["bound_tests"])
         stats = sphereflake.Backend("flake-wide", 4).stats
         self.assertEqual(stats["spheres"], 820)
         self.assertEqual(stats["backend"], "flake-wide")
