@@ -103,6 +103,15 @@ struct CornerTracer {
     }
 
   private:
+    /// True when the light at `to` from the point is surely behind the surface of normal n,
+    /// so that n . L, however rounded, is not positive: the test below would skip it too.
+    /// The margin, 1e-9 of |to|'s 1-norm, is a million times the rounding of either dot
+    /// product, so the skip never changes a picture; it saves the square root and division
+    /// of the light's direction for about half the lights of a hit.
+    static bool faces_away(const glm::dvec3& n, const glm::dvec3& to) {
+        return dot(n, to) < -1e-9 * (std::abs(to.x) + std::abs(to.y) + std::abs(to.z));
+    }
+
     bool floor_blocks(const Ray& r) const {
         return scene->floor && floor_t(r, *scene->floor) < kInfinity;
     }
@@ -130,6 +139,7 @@ struct CornerTracer {
                                   : leaving_ray(p, n, hit.sphere, rule);
         for (std::size_t li = 0; li < scene->lights.size(); ++li) {
             const glm::dvec3 to = scene->lights[li] - p;
+            if (faces_away(n, to)) continue;
             const double distance = std::sqrt(dot(to, to));
             const glm::dvec3 l = to * (1.0 / distance);
             const double n_dot_l = dot(n, l);
