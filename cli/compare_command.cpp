@@ -237,7 +237,7 @@ Image render_row(const CompareOptions& o, Row& row, TerminalProgress& progress,
 /// layouts can be looked at side by side; and all of them side by side in one picture.
 CostScale write_heatmaps(const CompareOptions& o, OutputFiles& files,
                          const std::vector<Row>& rows, const std::string& mosaic_png) {
-    CostScale scale{0, o.heatmap_scale == "log"};
+    CostScale scale{0, *parse_cost_scale(o.heatmap_scale)};
     std::vector<CostPanel> panels;
     for (const Row& r : rows)
         if (!r.heatmap_png.empty()) {

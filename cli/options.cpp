@@ -7,6 +7,7 @@
 #include "backends/registry.h"
 #include "cli/exit_codes.h"
 #include "cli/format.h"
+#include "core/cost_image.h"
 #include "core/decimal.h"
 #include "core/flake.h"
 #include "core/image_io.h"
@@ -160,7 +161,12 @@ void add_heatmap_scale_option(CLI::App& command, CLI::Option* heatmap, std::stri
         .add_option("--heatmap-scale", scale,
                     "The cost picture's colour scale: linear, or log (of 1 + value), which "
                     "keeps small costs visible beside large ones")
-        ->check(CLI::IsMember({"linear", "log"}))
+        ->check(CLI::Validator(
+            [](std::string& text) -> std::string {
+                return parse_cost_scale(text) ? ""
+                                              : "'" + text + "' is not one of " + kCostScales;
+            },
+            "linear|log"))
         ->needs(heatmap)
         ->capture_default_str();
 }

@@ -199,7 +199,7 @@ int run_heatmap(const RenderOptions& o, OutputFiles& files, const Backend& backe
     progress.stage(o.backend + ": tracing the cost of every pixel");
     const CostMap map = cost_map(backend, o.view, *o.heatmap_kind);
     progress.stage(o.backend + ": writing " + o.output);
-    const CostScale scale{map.scale_top(), o.heatmap_scale == "log"};
+    const CostScale scale{map.scale_top(), *parse_cost_scale(o.heatmap_scale)};
     const CostPanel panel{&map, o.backend + ", level " + std::to_string(o.level)};
     files.write(
         o.output, [&](const std::string& t) { write_cost_png(panel, scale, t); },

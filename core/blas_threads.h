@@ -1,10 +1,10 @@
 #pragma once
 // Debian's OpenImageIO (in the image module, core/image_codec.h) links OpenCV, which links a
-// BLAS; with OpenBLAS (the usual
-// alternative) loading the program starts one BLAS worker thread per extra core, and each
-// busy-waits (sched_yield) for a while before it sleeps. On 2 cores that took a core from the
-// first ~0.1 s of every run: a level-6 render with 2 threads measured 0.124-0.140 s, and
-// 0.092-0.106 s with OPENBLAS_NUM_THREADS=1 (docs/scale.md). Nothing here calls BLAS.
+// BLAS; with OpenBLAS (the usual alternative) loading it starts one BLAS worker thread per
+// extra core, and each busy-waits (sched_yield) for a while before it sleeps. On 2 cores that
+// took a core from the first ~0.1 s of every run: a level-6 render with 2 threads measured
+// 0.124-0.140 s, and 0.092-0.106 s with OPENBLAS_NUM_THREADS=1 (docs/scale.md). Nothing here
+// calls BLAS.
 
 namespace sphereflake {
 

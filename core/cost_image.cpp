@@ -7,9 +7,6 @@
 namespace sphereflake {
 namespace {
 
-// The bands the image module draws around a panel (core/image_module/oiio_cost_picture.cpp):
-// the title above; below, a gap, the ramp, its ticks, a line of numbers and the legend.
-constexpr int kBands = 20 + 4 + 12 + 4 + 2 * 15 + 2;
 constexpr int kPad = 8;  // between mosaic panels
 
 CostPicture picture(const CostPanel& panel, const CostScale& scale) {
@@ -31,7 +28,7 @@ std::optional<bool> parse_cost_scale(std::string_view text) {
 }
 
 int cost_png_height(const CostMap& map) {
-    return map.height + kBands;
+    return CostPanelBands::height(map.height);
 }
 
 int cost_mosaic_width(std::span<const CostPanel> panels) {

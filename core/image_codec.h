@@ -19,6 +19,15 @@
 
 namespace sphereflake {
 
+/// The bands around a cost panel, in pixels: the title above it; below it a gap, the colour
+/// ramp, its ticks and two lines of labels (numbers, then the legend). The module draws them,
+/// the program checks the file's height against them.
+struct CostPanelBands {
+    static constexpr int kTitle = 20, kGap = 4, kRamp = 12, kTick = 4, kLine = 15, kEnd = 2;
+    static constexpr int kBelow = kGap + kRamp + kTick + 2 * kLine + kEnd;
+    static constexpr int height(int map_height) { return kTitle + map_height + kBelow; }
+};
+
 /// A cost picture's panel as the module draws it (core/cost_image.h makes them).
 struct CostPicture {
     int width = 0, height = 0;

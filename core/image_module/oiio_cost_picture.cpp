@@ -12,11 +12,10 @@ namespace {
 
 namespace IBA = OIIO::ImageBufAlgo;
 
-// The layout of a panel: cost_png_height() in core/cost_image.cpp adds the same bands.
-constexpr int kTitle = 20;  // the band above the picture: its title
-constexpr int kRamp = 12;   // the colour ramp below it, after a gap of 4
-constexpr int kTick = 4;    // tick marks under the ramp
-constexpr int kLine = 15;   // one line of labels
+constexpr int kTitle = CostPanelBands::kTitle;
+constexpr int kRamp = CostPanelBands::kRamp;
+constexpr int kTick = CostPanelBands::kTick;
+constexpr int kLine = CostPanelBands::kLine;
 constexpr float kFontSize = 12;
 constexpr const char* kFont = "DejaVuSans";  // .ci/bootstrap installs it
 const float kWhite[3] = {1, 1, 1};
@@ -55,7 +54,8 @@ std::vector<float> ticks(const CostPicture& p) {
 /// One panel: title, false colour, ramp with its ticks and numbers, the legend line.
 OIIO::ImageBuf panel_picture(const CostPicture& p, int height) {
     const int width = p.width;
-    const int ramp_top = kTitle + p.height + 4, ramp_bottom = ramp_top + kRamp;
+    const int ramp_top = kTitle + p.height + CostPanelBands::kGap,
+              ramp_bottom = ramp_top + kRamp;
     OIIO::ImageBuf scaled(OIIO::ImageSpec(width, height, 1, OIIO::TypeDesc::FLOAT));
     for (int y = 0; y < p.height; ++y)
         for (int x = 0; x < width; ++x) {
@@ -96,7 +96,7 @@ void write_cost_png(std::span<const CostPicture> panels, int pad,
     if (panels.empty()) throw std::invalid_argument("a cost picture needs a panel");
     int width = pad * int(panels.size() - 1);
     for (const CostPicture& p : panels) width += p.width;
-    const int height = kTitle + panels.front().height + 4 + kRamp + kTick + 2 * kLine + 2;
+    const int height = CostPanelBands::height(panels.front().height);
     OIIO::ImageBuf picture(OIIO::ImageSpec(width, height, 3, OIIO::TypeDesc::FLOAT));
     int x = 0;
     for (const CostPicture& p : panels) {
