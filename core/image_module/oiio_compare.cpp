@@ -78,8 +78,7 @@ ImageDifference compare_buffers(const OIIO::ImageBuf& a_given, const OIIO::Image
     return d;
 }
 
-}  // namespace
-
+/// `file`'s values as a float buffer with its channel names.
 OIIO::ImageBuf as_buffer(const PixelFile& file) {
     OIIO::ImageSpec spec(file.width, file.height, file.channels, OIIO::TypeDesc::FLOAT);
     if (int(file.channel_names.size()) == file.channels) spec.channelnames = file.channel_names;
@@ -87,6 +86,8 @@ OIIO::ImageBuf as_buffer(const PixelFile& file) {
     buffer.set_pixels(buffer.roi(), OIIO::TypeDesc::FLOAT, file.values.data());
     return buffer;
 }
+
+}  // namespace
 
 ImageDifference compare(const PixelFile& a, const PixelFile& b, const Tolerance& tolerance) {
     return compare_buffers(as_buffer(a), as_buffer(b), tolerance);

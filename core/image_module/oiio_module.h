@@ -14,8 +14,6 @@ namespace sphereflake::oiio {
 void write_picture(const Image& image, const std::string& target, const std::string& temporary);
 PixelFile read(const std::string& path, std::uint64_t max_bytes);
 
-/// `file`'s values as a float buffer with its channel names.
-OIIO::ImageBuf as_buffer(const PixelFile& file);
 ImageDifference compare(const PixelFile& a, const PixelFile& b, const Tolerance& tolerance);
 void write_difference(const PixelFile& a, const PixelFile& b, const std::string& target,
                       const std::string& temporary);
