@@ -567,9 +567,9 @@ def check_docs():
         problems.append("README.md's performance summary")
     with open(LAYOUTS) as f:
         layouts = f.read()
-    names = [m["name"] for m in SNIPPET.finditer(layouts)]
-    if with_snippets(layouts, layouts_snippets(report)) != layouts or \
-            set(names) != set(layouts_snippets(report)):
+    snippets = layouts_snippets(report)
+    names = {m["name"] for m in SNIPPET.finditer(layouts)}
+    if with_snippets(layouts, snippets) != layouts or names != set(snippets):
         problems.append("docs/layouts.md's figures from the run")
     if problems:
         sys.exit(f"report.py --check: {' and '.join(problems)} differ from what "
