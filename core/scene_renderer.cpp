@@ -54,7 +54,14 @@ struct CornerTracer {
     struct ToLight {
         std::vector<Ray> rays;
         std::vector<std::size_t> corner;
-        std::vector<glm::dvec3> light;  ///< what each ray adds when not blocked
+        /// What each ray adds when not blocked, worked out only then: the highlight's pow
+        /// is the renderer's costliest call, and a blocked ray needs none of it.
+        struct Term {
+            glm::dvec3 weight;
+            const Surface* surface;
+            double n_dot_l, r_dot_l;
+        };
+        std::vector<Term> light;
     };
     std::vector<ToLight> to_light;
     SecondaryRays* capture = nullptr;  ///< where this tile's secondary rays go, if kept
@@ -94,9 +101,13 @@ struct CornerTracer {
                     capture->shadow.insert(capture->shadow.end(), t.rays.begin(), t.rays.end());
                 blocked.resize(t.rays.size());
                 backend->occluded(t.rays, blocked);
+                const double intensity = scene->light_intensity;
                 for (std::size_t m = 0; m < t.rays.size(); ++m)
-                    if (!blocked[m] && !floor_blocks(t.rays[m]))
-                        colours[t.corner[m]] += t.light[m];
+                    if (!blocked[m] && !floor_blocks(t.rays[m])) {
+                        const ToLight::Term& l = t.light[m];
+                        colours[t.corner[m]] +=
+                            l.weight * light_term(*l.surface, intensity, l.n_dot_l, l.r_dot_l);
+                    }
             }
             std::swap(rays, next_rays), std::swap(paths, next_paths);
         }
@@ -149,7 +160,7 @@ struct CornerTracer {
             ToLight& t = to_light[li];
             t.rays.push_back(sr);
             t.corner.push_back(path.corner);
-            t.light.push_back(path.weight * light_term(s, intensity, n_dot_l, dot(r, l)));
+            t.light.push_back({path.weight, &s, n_dot_l, dot(r, l)});
         }
         if (s.ks > 0 && depth < scene->max_depth) {
             Ray reflected = from;

@@ -33,6 +33,7 @@ struct NineWalk {
 
     template <bool AnyHit, bool Count, typename Result>
     void groups(std::span<const Ray> rays, Result&& result, TraversalCounts* counts) const {
+        const float near_sq = packet_near_sq(s.depths[std::size_t(s.level - 1)].radius);
         for (std::size_t k0 = 0; k0 < rays.size(); k0 += W) {
             const int n = static_cast<int>(std::min<std::size_t>(W, rays.size() - k0));
             UInts<W> ignore32;  // the stored layouts' narrowed ids
@@ -45,7 +46,7 @@ struct NineWalk {
             const auto depth_of = [&](int d) -> const auto& {
                 return s.depths[std::size_t(d)];
             };
-            if (walks_as_packet<W>(s.rule, frays)) {
+            if (walks_as_packet<W>(s.rule, frays, near_sq)) {
                 Source source(s);
                 PacketHits hits = make_hits(frays, ignore);
                 walk_packet<AnyHit, Count>(source, frays, hits, counts);
