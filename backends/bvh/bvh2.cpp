@@ -73,7 +73,6 @@ std::uint64_t Bvh2::estimate_bytes(int level) {
 }
 
 BuildStats Bvh2::build_structure(const FlakeLayout& layout) {
-    const int level = layout.level();
     BuiltFlake flake = build_flake_bvh(layout, build_settings());
     const BuildNode& root = flake.tree->root();
     TreeShape shape;

@@ -80,7 +80,6 @@ std::uint64_t WideBvh<N>::estimate_bytes(int level) {
 
 template <int N>
 BuildStats WideBvh<N>::build_structure(const FlakeLayout& layout) {
-    const int level = layout.level();
     BuiltFlake flake = build_flake_bvh(layout, this->build_settings());
     const BuildNode& root = flake.tree->root();
     TreeShape shape;
