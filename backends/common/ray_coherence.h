@@ -21,8 +21,9 @@ inline constexpr float kPacketMinCos = 0.99f;
 /// radius is 1): far-apart origins with one direction still share the top families.
 inline constexpr float kPacketMaxOriginDistance = 4.0f;
 /// Origins this many leaf radii apart or nearer walk as a packet whatever their directions.
-/// Measured at 4, 8 and 16 (docs/experiments.md, 2026-12-19): 4 and 16 each lost somewhere
-/// (16: level-8 reflection rays 4% slower), 8 nowhere.
+/// Measured at 4, 8 and 16 (docs/experiments.md, 2026-12-19): 16 made level-8 reflection
+/// rays slower in both runs; 4 and 8 were faster than none on every row, 8 the more so at
+/// level 6 (in different runs, so the choice between them is within the noise).
 inline constexpr float kPacketNearLeafRadii = 8.0f;
 
 /// The squared origin spread under which a group walks as a packet whatever its directions,
