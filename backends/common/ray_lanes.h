@@ -6,6 +6,7 @@
 // (docs/experiments.md): done one ray at a time, the two conversions took more of a level-6
 // primary trace than the packet walk itself. Per-ISA code (see simd_lanes.h).
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
@@ -44,50 +45,73 @@ struct FloatRayLanes {
     }
 };
 
-/// Lane l of register `c` is ray min(c * kDoubleWidth + l, n - 1): never a read past the
-/// batch, and lanes from n on are masked off afterwards.
-inline Longs ray_indices(int c, int n) {
+/// Lane l of register `c` holds ray c * kDoubleWidth + l of the group.
+inline Longs lane_numbers(int c) {
     Longs index;
     for (int l = 0; l < kDoubleWidth; ++l) index[l] = c * kDoubleWidth + l;
-    // One vector minimum: std::min lane by lane compiled to a compare-and-branch per lane.
-    const Longs last = Longs{} + (n - 1);
-    return index < last ? index : last;
+    return index;
 }
 
-/// The double at byte `offset` of each indexed ray, one register of them: a gather where the
-/// variant has one (building the register from scalar stores instead stalls on the store
-/// forwarding of every lane, measured as 14% of a level-6 primary trace).
-inline Doubles gather_field(const Ray* rays, Longs index, std::size_t offset) {
-    const auto* base = reinterpret_cast<const char*>(rays) + offset;
-    const Longs bytes = index * static_cast<std::int64_t>(sizeof(Ray));
+/// Fields 2p and 2p + 1 of a register of rays (the pairs (ox, oy), (oz, dx), (dy, dz),
+/// (tnear, tfar)), read as 16-byte pairs and put in lanes by one unpack: the even rays' pairs
+/// fill one register and the odd rays' another, so that unpacking their low and high halves
+/// gives field 2p and field 2p + 1 of every ray in order. Measured against a gather per field
+/// (docs/experiments.md, 2026-12-20): the gathers were 7% of a level-5 balls render.
+inline void load_field_pair(const Ray* const* ray, std::size_t offset, Doubles& even_field,
+                            Doubles& odd_field) {
+    const auto pair = [&](int k) {
+        return _mm_loadu_pd(
+            reinterpret_cast<const double*>(reinterpret_cast<const char*>(ray[k]) + offset));
+    };
 #if defined(__AVX512F__)
-    // The masked form, for the reason sqrt_doubles() gives.
-    return reinterpret_cast<Doubles>(
-        _mm512_mask_i64gather_pd(_mm512_setzero_pd(), 0xff, __m512i(bytes), base, 1));
-#elif defined(__AVX2__)
-    return reinterpret_cast<Doubles>(
-        _mm256_i64gather_pd(reinterpret_cast<const double*>(base), __m256i(bytes), 1));
+    const auto four = [&](int k0) {
+        __m512d v = _mm512_zextpd128_pd512(pair(k0));
+        v = _mm512_insertf64x2(v, pair(k0 + 2), 1);
+        v = _mm512_insertf64x2(v, pair(k0 + 4), 2);
+        return _mm512_insertf64x2(v, pair(k0 + 6), 3);
+    };
+    // The masked unpacks, for the reason sqrt_doubles() gives.
+    const __m512d a = four(0), b = four(1);
+    even_field = reinterpret_cast<Doubles>(_mm512_maskz_unpacklo_pd(0xff, a, b));
+    odd_field = reinterpret_cast<Doubles>(_mm512_maskz_unpackhi_pd(0xff, a, b));
+#elif defined(__AVX__)
+    const auto two = [&](int k0) {
+        return _mm256_insertf128_pd(_mm256_zextpd128_pd256(pair(k0)), pair(k0 + 2), 1);
+    };
+    const __m256d a = two(0), b = two(1);
+    even_field = reinterpret_cast<Doubles>(_mm256_unpacklo_pd(a, b));
+    odd_field = reinterpret_cast<Doubles>(_mm256_unpackhi_pd(a, b));
 #else
-    Doubles v;
-    for (int l = 0; l < kDoubleWidth; ++l) std::memcpy(&v[l], base + bytes[l], sizeof(double));
-    return v;
+    const __m128d a = pair(0), b = pair(1);
+    even_field = reinterpret_cast<Doubles>(_mm_unpacklo_pd(a, b));
+    odd_field = reinterpret_cast<Doubles>(_mm_unpackhi_pd(a, b));
 #endif
 }
 
 template <int W>
 inline RayLanes<W> load_rays(const Ray* rays, int n, UInts<W>& ignore) {
     static_assert(std::is_standard_layout_v<Ray>);
+    static_assert(offsetof(Ray, origin.y) == offsetof(Ray, origin.x) + 8 &&
+                      offsetof(Ray, direction.x) == offsetof(Ray, origin.z) + 8 &&
+                      offsetof(Ray, direction.z) == offsetof(Ray, direction.y) + 8 &&
+                      offsetof(Ray, tfar) == offsetof(Ray, tnear) + 8,
+                  "load_field_pair() reads the fields two at a time");
     RayLanes<W> r;
     for (int c = 0; c < W / kDoubleWidth; ++c) {
-        const Longs index = ray_indices(c, n);
-        put_chunk(r.ox, c, gather_field(rays, index, offsetof(Ray, origin.x)));
-        put_chunk(r.oy, c, gather_field(rays, index, offsetof(Ray, origin.y)));
-        put_chunk(r.oz, c, gather_field(rays, index, offsetof(Ray, origin.z)));
-        put_chunk(r.dx, c, gather_field(rays, index, offsetof(Ray, direction.x)));
-        put_chunk(r.dy, c, gather_field(rays, index, offsetof(Ray, direction.y)));
-        put_chunk(r.dz, c, gather_field(rays, index, offsetof(Ray, direction.z)));
-        put_chunk(r.tnear, c, gather_field(rays, index, offsetof(Ray, tnear)));
-        put_chunk(r.tfar, c, gather_field(rays, index, offsetof(Ray, tfar)));
+        // Lane l is ray min(c * kDoubleWidth + l, n - 1): never a read past the batch, and
+        // lanes from n on are masked off afterwards.
+        const Ray* ray[kDoubleWidth];
+        for (int l = 0; l < kDoubleWidth; ++l)
+            ray[l] = rays + std::min(c * kDoubleWidth + l, n - 1);
+        Doubles even, odd;
+        load_field_pair(ray, offsetof(Ray, origin.x), even, odd);
+        put_chunk(r.ox, c, even), put_chunk(r.oy, c, odd);
+        load_field_pair(ray, offsetof(Ray, origin.z), even, odd);
+        put_chunk(r.oz, c, even), put_chunk(r.dx, c, odd);
+        load_field_pair(ray, offsetof(Ray, direction.y), even, odd);
+        put_chunk(r.dy, c, even), put_chunk(r.dz, c, odd);
+        load_field_pair(ray, offsetof(Ray, tnear), even, odd);
+        put_chunk(r.tnear, c, even), put_chunk(r.tfar, c, odd);
     }
     // 32-bit lanes: the stored layouts' ids (narrow_sphere_id(), core/ray.h).
     ignore = UInts<W>{} + kNoStoredSphere;
@@ -121,7 +145,7 @@ inline FloatRayLanes<W> to_float_rays(const RayLanes<W>& r, const UInts<W>& igno
         const Longs traced = finite(o) & finite(d) &
                              ((d.x != zero) | (d.y != zero) | (d.z != zero)) &
                              (tnear == tnear) & (tfar == tfar) & (tnear <= tfar);
-        const Longs live = traced & (ray_indices(c, W) < n);
+        const Longs live = traced & (lane_numbers(c) < n);
         out.traceable |= double_mask_bits(live) << (c * kDoubleWidth);
         const Doubles along = -dot(o, d);
         const DoubleVec3 closest{o.x + d.x * along, o.y + d.y * along, o.z + d.z * along};
