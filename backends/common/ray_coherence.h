@@ -1,14 +1,15 @@
 #pragma once
 // The rule that sends a group of rays to the packet walk: every direction within about 8
 // degrees of the first ray's and every origin within 4 (the flake's scale) of its origin; or,
-// whatever their directions, every origin within 8 leaf radii of the first one's.
+// whatever their directions, every origin within 32 leaf radii of the first one's.
 // Measured (docs/experiments.md): primary and shadow rays of a 16 x 16 tile pass the first
 // test and run 1.5-2.5x faster as packets; random rays fail both and run 1.4-1.6x faster one
 // at a time. An origin limit of 0.5 sent some shadow groups to the single walk, for nothing.
 // The second test takes the balls scene's reflection rays that leave one sphere or its
 // neighbours: they start inside the same chain of bounds, which a packet opens once for all
-// (2026-12-19: up to 9% faster on reflection rays and balls renders with one worker, within
-// the noise with two). Shared by flake-wide and flake-procedural. Per-ISA code.
+// (level-6 reflection rays 1.3x faster with 32 leaf radii than without the test, with one
+// worker; docs/experiments.md, 2026-12-19 and 2026-12-20). Shared by flake-wide and
+// flake-procedural. Per-ISA code.
 
 #include "backends/common/ray_lanes.h"
 #include "backends/common/walk_options.h"
@@ -21,10 +22,11 @@ inline constexpr float kPacketMinCos = 0.99f;
 /// radius is 1): far-apart origins with one direction still share the top families.
 inline constexpr float kPacketMaxOriginDistance = 4.0f;
 /// Origins this many leaf radii apart or nearer walk as a packet whatever their directions.
-/// Measured at 4, 8 and 16 (docs/experiments.md, 2026-12-19): 16 made level-8 reflection
-/// rays slower in both runs; 4 and 8 were faster than none on every row, 8 the more so at
-/// level 6 (in different runs, so the choice between them is within the noise).
-inline constexpr float kPacketNearLeafRadii = 8.0f;
+/// Measured at 4, 8, 16, 32 and 64 (docs/experiments.md, 2026-12-19 and 2026-12-20): 32 was
+/// 14% faster than 8 on level-6 reflection rays and within the noise of it on level-8 and
+/// level-9 reflection rays and on balls renders; 64 was about as fast at level 6 and 2-3%
+/// slower at level 9.
+inline constexpr float kPacketNearLeafRadii = 32.0f;
 
 /// The squared origin spread under which a group walks as a packet whatever its directions,
 /// for a flake whose leaves have radius `leaf_radius`.
