@@ -7,9 +7,9 @@
 // at a time. An origin limit of 0.5 sent some shadow groups to the single walk, for nothing.
 // The second test takes the balls scene's reflection rays that leave one sphere or its
 // neighbours: they start inside the same chain of bounds, which a packet opens once for all
-// (level-6 reflection rays 1.3x faster with 32 leaf radii than without the test, with one
-// worker; docs/experiments.md, 2026-12-19 and 2026-12-20). Shared by flake-wide and
-// flake-procedural. Per-ISA code.
+// (docs/experiments.md, 2026-12-19 and 2026-12-20: faster than without the test on every balls
+// row measured, and 32 leaf radii 14% faster than 8 on level-6 reflection rays). Shared by
+// flake-wide and flake-procedural. Per-ISA code.
 
 #include "backends/common/ray_lanes.h"
 #include "backends/common/walk_options.h"
