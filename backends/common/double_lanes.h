@@ -20,8 +20,9 @@ typedef double Doubles __attribute__((vector_size(kDoubleWidth * sizeof(double))
 typedef std::int64_t Longs __attribute__((vector_size(kDoubleWidth * sizeof(std::int64_t))));
 typedef float HalfFloats __attribute__((vector_size(kDoubleWidth * sizeof(float))));
 
+/// v in every lane, as it is (see splat() in simd_lanes.h).
 inline Doubles splat_double(double v) {
-    return Doubles{} + v;
+    return __builtin_shuffle(Doubles{v}, Longs{});  // lane 0 everywhere
 }
 
 /// Square roots lane by lane (each correctly rounded: the same bits as std::sqrt).

@@ -35,6 +35,23 @@ inline bool better(float t, Id id, float closest, const Found& found) {
            (t == closest && found.id != std::numeric_limits<Id>::max() && id < found.id);
 }
 
+/// One ray's fields in every lane, splatted once per walk rather than on every visit: the
+/// visit then reads them as memory operands.
+template <int W>
+struct SplatRay {
+    Floats<W> ox, oy, oz, dx, dy, dz, tnear;
+
+    SplatRay() = default;
+    explicit SplatRay(const FloatRay& r)
+        : ox(splat<W>(r.origin.x)),
+          oy(splat<W>(r.origin.y)),
+          oz(splat<W>(r.origin.z)),
+          dx(splat<W>(r.direction.x)),
+          dy(splat<W>(r.direction.y)),
+          dz(splat<W>(r.direction.z)),
+          tnear(splat<W>(r.tnear)) {}
+};
+
 /// Registers of lanes that hold a family's 9 children.
 template <int W>
 inline constexpr int kFamilyChunks = (9 + W - 1) / W;
@@ -45,15 +62,12 @@ inline constexpr int kFamilyChunks = (9 + W - 1) / W;
 /// on_bound(j, along, disc): the segment meets child j's bound (the squared entry test's b
 /// and bound_sq - miss_sq). Returns true when on_sphere ended the visit.
 template <int W, typename Centres, typename OnSphere, typename OnBound>
-[[gnu::always_inline]] inline bool visit_family(const FloatRay& r, float radius_sq,
+[[gnu::always_inline]] inline bool visit_family(const SplatRay<W>& r, float radius_sq,
                                                 float bound_sq, bool inner,
                                                 const float& closest, Centres&& centres,
                                                 OnSphere&& on_sphere, OnBound&& on_bound) {
     constexpr int kChunks = kFamilyChunks<W>;
-    const Floats<W> ox = splat<W>(r.origin.x), oy = splat<W>(r.origin.y),
-                    oz = splat<W>(r.origin.z), dx = splat<W>(r.direction.x),
-                    dy = splat<W>(r.direction.y), dz = splat<W>(r.direction.z),
-                    tnear = splat<W>(r.tnear);
+    const auto& [ox, oy, oz, dx, dy, dz, tnear] = r;
     const Floats<W> radius = splat<W>(radius_sq);
     LaneProjection<W> proj[kChunks];
     for (int c = 0; c < kChunks; ++c) {

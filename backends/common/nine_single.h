@@ -47,7 +47,7 @@ struct SingleWalker {
     static constexpr int kStackSize = 9 * Source::kMaxLevel + 1;
 
     Source source;
-    FloatRay r;
+    SplatRay<W> r;
     Id ignore{};  ///< the ray's ignored sphere, all its bits
     float closest;
     Found found;
@@ -60,12 +60,15 @@ struct SingleWalker {
     template <typename Start>
     void resume(const Start& g, int l, const FloatRay& ray, Id ignored) {
         source.adopt(g.source);
-        r = ray;
+        r = SplatRay<W>(ray);
         ignore = ignored;
         found = g.found[l];
         closest = g.closest[l];
         top = g.top[l];
-        std::memcpy(stack, g.stack[l], sizeof(Entry) * static_cast<std::size_t>(top));
+        // All of the group's slots, not `top` of them: a copy of fixed size is a few vector
+        // moves, where a variable one is a call.
+        static_assert(sizeof g.stack[l] <= sizeof stack);
+        std::memcpy(stack, g.stack[l], sizeof g.stack[l]);
     }
 
     /// Pops pending entries until one is not beyond the closest hit, and visits it.

@@ -41,9 +41,11 @@ using Ints = typename LaneTypes<W>::Ints;
 template <int W>
 using UInts = typename LaneTypes<W>::UInts;
 
+/// v in every lane, as it is (one broadcast): `Floats<W>{} + v` would add +0.0 first, an
+/// instruction on every splat that turns -0.0 into +0.0.
 template <int W>
 inline Floats<W> splat(float v) {
-    return Floats<W>{} + v;
+    return __builtin_shuffle(Floats<W>{v}, Ints<W>{});  // lane 0 everywhere
 }
 
 /// W floats from `p`, unaligned.

@@ -62,7 +62,14 @@ struct StoredFamilies {
         return {s->families[n.family], n.family, n.id + 1,
                 s->depths[static_cast<std::size_t>(depth) + 1].id_step};
     }
-    void prefetch(const Node& n) const { __builtin_prefetch(&s->families[n.family]); }
+    /// Every cache line of n's family: 108 bytes at a stride of 108 span three lines more
+    /// often than two, and the walk reads all of them (x, y and z).
+    void prefetch(const Node& n) const {
+        const char* first = reinterpret_cast<const char*>(&s->families[n.family]);
+        __builtin_prefetch(first);
+        __builtin_prefetch(first + 64);
+        __builtin_prefetch(first + sizeof(Family) - 1);
+    }
     /// A walk carries on from the group's source: nothing to take but the scene.
     void adopt(const StoredFamilies& group) { s = group.s; }
 };
