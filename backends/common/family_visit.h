@@ -15,8 +15,8 @@
 namespace sphereflake::SPHEREFLAKE_ISA_NS {
 
 /// Pushes `e` into the pending part [base, top) of a single walk's stack, kept sorted
-/// farthest first (by `along`: siblings share a radius, so this is entry order), so that the
-/// nearest pops first.
+/// farthest first by `along`, so that the nearest pops first (close to entry order, since
+/// siblings share a radius; the entry order itself measured no fewer visits).
 template <typename Entry>
 inline void push_sorted(Entry* stack, int base, int& top, const Entry& e) {
     int i = top++;
