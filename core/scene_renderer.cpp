@@ -37,6 +37,14 @@ struct PathRay {
 /// sphere hits as the next generation. Every corner's colour is summed in a fixed order (its
 /// generations in turn, the lights in order), so it does not depend on the batches.
 struct CornerTracer {
+    CornerTracer(const Backend& b, const Scene& s, const CornerCamera& c, int corner_columns,
+                 glm::dvec3* corner_colours)
+        : backend(&b),
+          scene(&s),
+          camera(&c),
+          columns(corner_columns),
+          colours(corner_colours) {}
+
     const Backend* backend;
     const Scene* scene;
     const CornerCamera* camera;
@@ -187,7 +195,7 @@ RenderResult render_corners(const Backend& backend, const Scene& scene, const Vi
     const int rows = view.height + 1, columns = view.width + 1;
     std::vector<glm::dvec3> colours(static_cast<std::size_t>(rows) * columns);
     tbb::enumerable_thread_specific<CornerTracer> tracers(
-        CornerTracer{&backend, &scene, &camera, columns, colours.data(), {}});
+        CornerTracer(backend, scene, camera, columns, colours.data()));
 
     const auto start = std::chrono::steady_clock::now();
     const int tile_rows = (rows + kTileSize - 1) / kTileSize,
