@@ -1,14 +1,19 @@
 #pragma once
-// Arrays of hundreds of megabytes to gigabytes (a level-10 skip array is 7 GB), mapped so that
-// page faults do not dominate the build. The kernel's work to hand out fresh pages (clearing
-// them, charging them, filling page tables) is most of a level-10 build, and on this
-// project's VM it varies from run to run by up to 5x. Measured with tools/first_touch.cpp
-// and level-10 builds (docs/scale.md, "Building at memory speed"): faulting 4 KiB pages from
-// the generator's threads and madvise(MADV_HUGEPAGE) (synchronous compaction) each had runs
-// many times slower than the rest; MAP_POPULATE fills every page in one pass but on one
-// thread, while the other core waits; MADV_POPULATE_WRITE on 64 MiB chunks from all worker
-// threads does the same work in parallel (level-10 flake-wide build 1.5-3.2 s, against
-// 1.9-5.3 s with MAP_POPULATE). So: that, for arrays of at least kMinMappedBytes.
+// Arrays of megabytes to gigabytes (a level-10 skip array is 7 GB), mapped so that page faults
+// do not dominate the build and the walks' reads do not wait on the TLB. The kernel's work to
+// hand out fresh pages (clearing them, charging them, filling page tables) is most of a
+// level-10 build, and on this project's VM it varies from run to run by up to 5x. Measured
+// with tools/first_touch.cpp and level-10 builds (docs/scale.md, "Building at memory speed"):
+// faulting 4 KiB pages from the generator's threads had runs many times slower than the rest;
+// MAP_POPULATE fills every page in one pass but on one thread, while the other core waits;
+// MADV_POPULATE_WRITE on 64 MiB chunks from all worker threads does the same work in parallel.
+// So: that, for arrays of at least kMinMappedBytes, in a mapping that starts on a 2 MiB
+// boundary and asks for transparent huge pages (MADV_HUGEPAGE), as Embree asks for its own
+// allocations: a level-8 flake-wide walk reads 62 MB of families, which 4 KiB pages spread
+// over 15,000 TLB entries and 2 MiB pages over 31. Measured (docs/experiments.md,
+// 2026-12-20, session 12): level-9 reflection rays 6% faster, level-9 and level-10 builds
+// faster. Where the kernel has no free 2 MiB blocks, it compacts memory for them or falls
+// back to 4 KiB pages (docs/scale.md: that made session 3's VM slower in some runs).
 
 #include <sys/mman.h>
 
@@ -39,7 +44,11 @@ class LargeArray {
     static_assert(std::is_trivially_destructible_v<T>);
 
   public:
-    static constexpr std::size_t kMinMappedBytes = std::size_t(64) << 20;
+    /// From this size up an array is mapped (two huge pages: smaller ones gain nothing).
+    static constexpr std::size_t kMinMappedBytes = std::size_t(4) << 20;
+    static constexpr std::size_t kHugePage = std::size_t(2) << 20;
+    /// What each worker thread populates at a time.
+    static constexpr std::size_t kPopulateChunk = std::size_t(64) << 20;
 
     LargeArray() = default;
     explicit LargeArray(std::uint64_t count) : count_(count), bytes_(count * sizeof(T)) {
@@ -48,14 +57,14 @@ class LargeArray {
             data_ = static_cast<T*>(::operator new(bytes_, std::align_val_t(alignof(T))));
             return;
         }
-        void* p =
-            ::mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-        if (p == MAP_FAILED) throw std::bad_alloc();
-        if (!populate(static_cast<char*>(p), bytes_)) {
+        char* p = map_aligned(bytes_);
+        if (!p) throw std::bad_alloc();
+        ::madvise(p, bytes_, MADV_HUGEPAGE);  // a hint: without THP the pages stay 4 KiB
+        if (!populate(p, bytes_)) {
             ::munmap(p, bytes_);
             throw std::bad_alloc();
         }
-        data_ = static_cast<T*>(p);
+        data_ = reinterpret_cast<T*>(p);
         mapped_ = true;
     }
     LargeArray(LargeArray&& o) noexcept { swap(o); }
@@ -80,11 +89,29 @@ class LargeArray {
     std::uint64_t bytes() const { return bytes_; }
 
   private:
+    /// `bytes` of fresh memory starting on a huge-page boundary (so that every whole 2 MiB
+    /// of it can be one page), or nullptr.
+    static char* map_aligned(std::size_t bytes) {
+        const std::size_t reserved = bytes + kHugePage;
+        void* r = ::mmap(nullptr, reserved, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
+                         -1, 0);
+        if (r == MAP_FAILED) return nullptr;
+        char* const base = static_cast<char*>(r);
+        const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(base);
+        char* const p = base + ((kHugePage - at % kHugePage) % kHugePage);
+        if (p > base) ::munmap(base, static_cast<std::size_t>(p - base));
+        constexpr std::size_t kPage = 4096;
+        char* const end = p + (bytes + kPage - 1) / kPage * kPage;
+        if (end < base + reserved)
+            ::munmap(end, static_cast<std::size_t>(base + reserved - end));
+        return p;
+    }
+
     /// Faults every page of [p, p + bytes) in, chunk by chunk on all worker threads; false
     /// when the system has not the memory. A kernel without MADV_POPULATE_WRITE (before
     /// 5.14) gets each page written once instead.
     static bool populate(char* p, std::size_t bytes) {
-        constexpr std::size_t kChunk = std::size_t(64) << 20;
+        constexpr std::size_t kChunk = kPopulateChunk;
         std::atomic<bool> ok{true};
         tbb::parallel_for(std::size_t(0), (bytes + kChunk - 1) / kChunk, [&](std::size_t i) {
             char* begin = p + i * kChunk;
