@@ -9,8 +9,8 @@
 // MADV_POPULATE_WRITE on 64 MiB chunks from all worker threads does the same work in parallel.
 // So: that, for arrays of at least kMinMappedBytes, in a mapping that starts on a 2 MiB
 // boundary and asks for transparent huge pages (MADV_HUGEPAGE), as Embree asks for its own
-// allocations: a level-8 flake-wide walk reads 62 MB of families, which 4 KiB pages spread
-// over 15,000 TLB entries and 2 MiB pages over 31. Measured (docs/experiments.md,
+// allocations: a level-8 flake-wide walk reads 62 MiB of families, which 4 KiB pages spread
+// over 15,800 TLB entries and 2 MiB pages over 31. Measured (docs/experiments.md,
 // 2026-12-20, session 12): level-9 reflection rays 6% faster, level-9 and level-10 builds
 // faster. Where the kernel has no free 2 MiB blocks, it compacts memory for them or falls
 // back to 4 KiB pages (docs/scale.md: that made session 3's VM slower in some runs).
