@@ -46,6 +46,7 @@ class LargeArray {
   public:
     /// From this size up an array is mapped (two huge pages: smaller ones gain nothing).
     static constexpr std::size_t kMinMappedBytes = std::size_t(4) << 20;
+    static constexpr std::size_t kPage = 4096;
     static constexpr std::size_t kHugePage = std::size_t(2) << 20;
     /// What each worker thread populates at a time.
     static constexpr std::size_t kPopulateChunk = std::size_t(64) << 20;
@@ -100,7 +101,6 @@ class LargeArray {
         const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(base);
         char* const p = base + ((kHugePage - at % kHugePage) % kHugePage);
         if (p > base) ::munmap(base, static_cast<std::size_t>(p - base));
-        constexpr std::size_t kPage = 4096;
         char* const end = p + (bytes + kPage - 1) / kPage * kPage;
         if (end < base + reserved)
             ::munmap(end, static_cast<std::size_t>(base + reserved - end));
@@ -121,7 +121,7 @@ class LargeArray {
                 ok = false;
                 return;
             }
-            for (std::size_t at = 0; at < length; at += 4096) begin[at] = 0;
+            for (std::size_t at = 0; at < length; at += kPage) begin[at] = 0;
         });
         return ok;
     }
