@@ -56,10 +56,16 @@ struct CornerTracer {
     std::vector<PathRay> paths, next_paths;
     std::vector<Hit> hits;
     std::vector<std::uint8_t> blocked;
+    std::vector<std::size_t> reached;  ///< the shadow rays of a batch that reach their light
     /// A generation's shadow rays toward one light, traced as one batch per light: rays from
     /// neighbouring points to one light share their paths (packet walks can take them),
     /// where a hit's three rays do not.
     struct ToLight {
+        /// Sized for one ray per hit and written at `count` whether or not the ray is kept,
+        /// so that the light loop has no branch on which lights a point faces: those
+        /// branches went either way and each misprediction threw away a square root and a
+        /// division in flight (docs/experiments.md).
+        std::size_t count = 0;
         std::vector<Ray> rays;
         std::vector<std::size_t> corner;
         /// What each ray adds when not blocked, worked out only then: the highlight's pow
@@ -94,7 +100,12 @@ struct CornerTracer {
             backend->intersect(rays, hits);
             next_rays.clear(), next_paths.clear();
             to_light.resize(scene->lights.size());
-            for (ToLight& t : to_light) t.rays.clear(), t.corner.clear(), t.light.clear();
+            for (ToLight& t : to_light) {
+                t.count = 0;
+                if (t.rays.size() < rays.size())
+                    t.rays.resize(rays.size()), t.corner.resize(rays.size()),
+                        t.light.resize(rays.size());
+            }
             for (std::size_t k = 0; k < rays.size(); ++k)
                 shade(rays[k], hits[k], paths[k], depth, rule);
             counts.hits[d] += hit_count;
@@ -104,33 +115,33 @@ struct CornerTracer {
                                           next_rays.end());
             // Light by light, so a corner's lights add in their order.
             for (const ToLight& t : to_light) {
-                counts.shadow[d] += t.rays.size();
+                const std::span<const Ray> shadow_rays(t.rays.data(), t.count);
+                counts.shadow[d] += t.count;
                 if (capture)
-                    capture->shadow.insert(capture->shadow.end(), t.rays.begin(), t.rays.end());
-                blocked.resize(t.rays.size());
-                backend->occluded(t.rays, blocked);
+                    capture->shadow.insert(capture->shadow.end(), shadow_rays.begin(),
+                                           shadow_rays.end());
+                blocked.resize(t.count);
+                backend->occluded(shadow_rays, blocked);
+                // The rays that got through, listed without a branch on each (which goes
+                // either way), then lit in their order.
+                reached.resize(t.count);
+                std::size_t n_reached = 0;
+                for (std::size_t m = 0; m < t.count; ++m)
+                    reached[n_reached] = m, n_reached += !blocked[m];
                 const double intensity = scene->light_intensity;
-                for (std::size_t m = 0; m < t.rays.size(); ++m)
-                    if (!blocked[m] && !floor_blocks(t.rays[m])) {
-                        const ToLight::Term& l = t.light[m];
-                        colours[t.corner[m]] +=
-                            l.weight * light_term(*l.surface, intensity, l.n_dot_l, l.r_dot_l);
-                    }
+                for (std::size_t i = 0; i < n_reached; ++i) {
+                    const std::size_t m = reached[i];
+                    if (floor_blocks(t.rays[m])) continue;
+                    const ToLight::Term& l = t.light[m];
+                    colours[t.corner[m]] +=
+                        l.weight * light_term(*l.surface, intensity, l.n_dot_l, l.r_dot_l);
+                }
             }
             std::swap(rays, next_rays), std::swap(paths, next_paths);
         }
     }
 
   private:
-    /// True when the light at `to` from the point is surely behind the surface of normal n,
-    /// so that n . L, however rounded, is not positive: the test below would skip it too.
-    /// The margin, 1e-9 of |to|'s 1-norm, is a million times the rounding of either dot
-    /// product, so the skip never changes a picture; it saves the square root and division
-    /// of the light's direction for about half the lights of a hit.
-    static bool faces_away(const glm::dvec3& n, const glm::dvec3& to) {
-        return dot(n, to) < -1e-9 * (std::abs(to.x) + std::abs(to.y) + std::abs(to.z));
-    }
-
     bool floor_blocks(const Ray& r) const {
         return scene->floor && floor_t(r, *scene->floor) < kInfinity;
     }
@@ -158,17 +169,16 @@ struct CornerTracer {
                                   : leaving_ray(p, n, hit.sphere, rule);
         for (std::size_t li = 0; li < scene->lights.size(); ++li) {
             const glm::dvec3 to = scene->lights[li] - p;
-            if (faces_away(n, to)) continue;
             const double distance = std::sqrt(dot(to, to));
             const glm::dvec3 l = to * (1.0 / distance);
             const double n_dot_l = dot(n, l);
-            if (!(n_dot_l > 0)) continue;
-            Ray sr = from;
-            sr.direction = l, sr.tfar = distance;
             ToLight& t = to_light[li];
-            t.rays.push_back(sr);
-            t.corner.push_back(path.corner);
-            t.light.push_back({path.weight, &s, n_dot_l, dot(r, l)});
+            Ray& sr = t.rays[t.count];
+            sr = from;
+            sr.direction = l, sr.tfar = distance;
+            t.corner[t.count] = path.corner;
+            t.light[t.count] = {path.weight, &s, n_dot_l, dot(r, l)};
+            t.count += n_dot_l > 0;
         }
         if (s.ks > 0 && depth < scene->max_depth) {
             Ray reflected = from;
