@@ -1,6 +1,7 @@
 #include "bench/bench_context.h"
 
 #include <charconv>
+#include <fstream>
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -33,6 +34,26 @@ std::string isa_or_own(const std::string& spec, const Backend& backend) {
                                         : "no run-time choice (compiled for the build's flags)";
 }
 
+/// "NAME, model N" from the first CPU of /proc/cpuinfo (what lscpu shows as Model name and
+/// Model): machines differ, and every figure is quoted beside the CPU it was measured on.
+std::string cpu_model() {
+    std::ifstream cpuinfo("/proc/cpuinfo");
+    std::string line, name, model;
+    const auto value = [&] {
+        const std::size_t start = line.find_first_not_of(" \t", line.find(':') + 1);
+        return start == std::string::npos ? std::string() : line.substr(start);
+    };
+    while (std::getline(cpuinfo, line) && !line.empty() &&
+           line.find(':') != std::string::npos) {
+        if (line.rfind("model name", 0) == 0)
+            name = value();
+        else if (line.rfind("model\t", 0) == 0)
+            model = value();
+    }
+    if (name.empty()) return "unknown";
+    return model.empty() ? name : name + ", model " + model;
+}
+
 }  // namespace
 
 void add_run_context(int image_side, const std::vector<std::string>& specs) {
@@ -47,6 +68,7 @@ void add_run_context(int image_side, const std::vector<std::string>& specs) {
     benchmark::AddCustomContext("rays_primary", rays(pixels * 4));  // 4 samples per pixel
     benchmark::AddCustomContext("rays_random", rays(pixels));
     benchmark::AddCustomContext("rays_shadow", "per level: the rays counter of each row");
+    benchmark::AddCustomContext("cpu_model", cpu_model());
     benchmark::AddCustomContext("workers_all",
                                 std::to_string(tbb::info::default_concurrency()));
     // The load average at the start is Google Benchmark's own "load_avg".

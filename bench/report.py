@@ -232,7 +232,7 @@ def describe_run(report, source, command):
         "commit "
         f"`{c.get('sphereflake_commit', 'unknown')}` ({c.get('sphereflake_build_type', '?')} "
         f"build, {c.get('sphereflake_compiler', '?')}, Embree {c.get('embree_version', '?')}) "
-        f"on `{c.get('host_name', '?')}`, {c.get('num_cpus', '?')} CPUs at "
+        f"on `{c.get('host_name', '?')}`{cpu_model_text(c)}, {c.get('num_cpus', '?')} CPUs at "
         f"{c.get('mhz_per_cpu', '?')} MHz, started {c.get('date', '?')}.",
         "",
         f"- Rays: primary = the default view at {c.get('image_side', '?')}^2 with 4 samples "
@@ -371,13 +371,21 @@ README_END = "<!-- end of performance summary -->"
 SUMMARY_LEVELS = (6, 8, 9)
 
 
+def cpu_model_text(context):
+    """' (CPU: NAME, model N)' from the run's `cpu_model` (lscpu's model name and number, as
+    sphereflake_bench reads them from /proc/cpuinfo), or nothing for runs made before it."""
+    model = context.get("cpu_model")
+    return f" (CPU: {model})" if model else ""
+
+
 def readme_summary(report, builds, traces, source):
     """The README's speed table: the same run as docs/performance.md, fewer rows."""
     c = report.get("context", {})
     w = max((w for *_, w in traces), default=1)
     lines = [README_BEGIN, "",
              f"From {source} (commit `{c.get('sphereflake_commit', '?')}`, "
-             f"{c.get('date', '?')}, `{c.get('host_name', '?')}`, {c.get('num_cpus', '?')} "
+             f"{c.get('date', '?')}, `{c.get('host_name', '?')}`{cpu_model_text(c)}, "
+             f"{c.get('num_cpus', '?')} "
              f"CPUs), the run [docs/performance.md](docs/performance.md) shows in full: "
              f"median Mrays/s on {plural(w, 'thread')}, and in brackets the ratio to the "
              "faster Embree "

@@ -64,11 +64,13 @@ TEST(BenchSmoke, EveryBackendAppearsWithItsCounters) {
         EXPECT_GE(traces, 3 * 5) << info.key;  // primary, shadow, random (x workers) x 5
         EXPECT_EQ(medians * 5, traces) << info.key;
     }
-    // The run says what it was: its commit, build, Embree and the ray sets it timed.
+    // The run says what it was: its commit, build, Embree, CPU and the ray sets it timed.
     const auto& context = report["context"];
-    for (const char* key : {"sphereflake_commit", "sphereflake_build_type",
-                            "sphereflake_compiler", "embree_version", "workers_all"})
+    for (const char* key :
+         {"sphereflake_commit", "sphereflake_build_type", "sphereflake_compiler",
+          "embree_version", "workers_all", "cpu_model"})
         EXPECT_FALSE(context.value(key, "").empty()) << key;
+    EXPECT_NE(context.value("cpu_model", ""), "unknown");  // Linux has /proc/cpuinfo
     EXPECT_EQ(context["image_side"], "32");
     EXPECT_EQ(context["rays_primary"], "4096");
     EXPECT_EQ(context["rays_random"], "1024");
