@@ -111,18 +111,18 @@ class LargeArray {
     /// when the system has not the memory. A kernel without MADV_POPULATE_WRITE (before
     /// 5.14) gets each page written once instead.
     static bool populate(char* p, std::size_t bytes) {
-        constexpr std::size_t kChunk = kPopulateChunk;
         std::atomic<bool> ok{true};
-        tbb::parallel_for(std::size_t(0), (bytes + kChunk - 1) / kChunk, [&](std::size_t i) {
-            char* begin = p + i * kChunk;
-            const std::size_t length = std::min(kChunk, bytes - i * kChunk);
-            if (::madvise(begin, length, MADV_POPULATE_WRITE) == 0) return;
-            if (errno != EINVAL) {
-                ok = false;
-                return;
-            }
-            for (std::size_t at = 0; at < length; at += kPage) begin[at] = 0;
-        });
+        tbb::parallel_for(
+            std::size_t(0), (bytes + kPopulateChunk - 1) / kPopulateChunk, [&](std::size_t i) {
+                char* begin = p + i * kPopulateChunk;
+                const std::size_t length = std::min(kPopulateChunk, bytes - i * kPopulateChunk);
+                if (::madvise(begin, length, MADV_POPULATE_WRITE) == 0) return;
+                if (errno != EINVAL) {
+                    ok = false;
+                    return;
+                }
+                for (std::size_t at = 0; at < length; at += kPage) begin[at] = 0;
+            });
         return ok;
     }
 
