@@ -27,6 +27,18 @@ inline void push_sorted(Entry* stack, int base, int& top, const Entry& e) {
     stack[i] = e;
 }
 
+/// Pushes a pending entry of a walk: an any-hit walk in child order, since any blocker
+/// ends it and a ray that reaches its light visits every bound it meets whatever the order
+/// (unsorted, shadow rays visited no more families and took fewer instructions and
+/// branch misses: docs/experiments.md, 2026-12-21); a closest-hit walk sorted (push_sorted).
+template <bool AnyHit, typename Entry>
+inline void push_pending(Entry* stack, int base, int& top, const Entry& e) {
+    if constexpr (AnyHit)
+        stack[top++] = e;
+    else
+        push_sorted(stack, base, top, e);
+}
+
 /// Accepts a hit when it is nearer, or as near with a lower id (the order backends promise);
 /// t == tfar before any hit is outside the segment. `found.id` is the largest Id for none.
 template <typename Id, typename Found>

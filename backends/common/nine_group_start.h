@@ -112,7 +112,8 @@ void start_group(GroupStart<W, Source>& g, const FloatRayLanes<W>& r,
                 const int l = __builtin_ctz(meets);
                 const auto node = family.child(j);
                 source.prefetch(node);
-                push_sorted(g.stack[l], 0, g.top[l], Entry{proj[j].along[l], disc[l], node, 1});
+                push_pending<AnyHit>(g.stack[l], 0, g.top[l],
+                                     Entry{proj[j].along[l], disc[l], node, 1});
             }
         }
     }

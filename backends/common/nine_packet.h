@@ -122,6 +122,10 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
             if (!meets) continue;
             const Entry pending{p.along,         disc, meets, p.along[__builtin_ctz(meets)],
                                 family.child(j), depth};
+            if constexpr (AnyHit) {  // in child order, as push_pending() has it
+                stack[top++] = pending;
+                continue;
+            }
             // Farthest first below, nearest on top.
             int i = top++;
             while (i > base && stack[i - 1].key < pending.key) {
