@@ -14,13 +14,14 @@
 
 namespace sphereflake::SPHEREFLAKE_ISA_NS {
 
-/// Pushes `e` into the pending part [base, top) of a single walk's stack, kept sorted
-/// farthest first by `along`, so that the nearest pops first (close to entry order, since
-/// siblings share a radius; the entry order itself measured no fewer visits).
-template <typename Entry>
-inline void push_sorted(Entry* stack, int base, int& top, const Entry& e) {
+/// Pushes `e` into the pending part [base, top) of a walk's stack, kept sorted farthest
+/// first by `e.*key` (a single walk's `along`, a packet's `key`), so that the nearest pops
+/// first (close to entry order, since siblings share a radius; the entry order itself
+/// measured no fewer visits).
+template <typename Entry, typename Key>
+inline void push_sorted(Entry* stack, int base, int& top, const Entry& e, Key Entry::*key) {
     int i = top++;
-    while (i > base && stack[i - 1].along < e.along) {
+    while (i > base && stack[i - 1].*key < e.*key) {
         stack[i] = stack[i - 1];
         --i;
     }
@@ -31,12 +32,12 @@ inline void push_sorted(Entry* stack, int base, int& top, const Entry& e) {
 /// ends it and a ray that reaches its light visits every bound it meets whatever the order
 /// (unsorted, shadow rays visited no more families and took fewer instructions and
 /// branch misses: docs/experiments.md, 2026-12-21); a closest-hit walk sorted (push_sorted).
-template <bool AnyHit, typename Entry>
-inline void push_pending(Entry* stack, int base, int& top, const Entry& e) {
+template <bool AnyHit, typename Entry, typename Key>
+inline void push_pending(Entry* stack, int base, int& top, const Entry& e, Key Entry::*key) {
     if constexpr (AnyHit)
         stack[top++] = e;
     else
-        push_sorted(stack, base, top, e);
+        push_sorted(stack, base, top, e, key);
 }
 
 /// Accepts a hit when it is nearer, or as near with a lower id (the order backends promise);

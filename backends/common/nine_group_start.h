@@ -113,7 +113,7 @@ void start_group(GroupStart<W, Source>& g, const FloatRayLanes<W>& r,
                 const auto node = family.child(j);
                 source.prefetch(node);
                 push_pending<AnyHit>(g.stack[l], 0, g.top[l],
-                                     Entry{proj[j].along[l], disc[l], node, 1});
+                                     Entry{proj[j].along[l], disc[l], node, 1}, &Entry::along);
             }
         }
     }

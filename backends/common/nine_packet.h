@@ -10,6 +10,7 @@
 
 #include <cstdint>
 
+#include "backends/common/family_visit.h"
 #include "backends/common/packet_beam.h"
 #include "backends/common/packet_sinks.h"
 #include "backends/common/sphere_lanes.h"
@@ -122,17 +123,7 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
             if (!meets) continue;
             const Entry pending{p.along,         disc, meets, p.along[__builtin_ctz(meets)],
                                 family.child(j), depth};
-            if constexpr (AnyHit) {  // in child order, as push_pending() has it
-                stack[top++] = pending;
-                continue;
-            }
-            // Farthest first below, nearest on top.
-            int i = top++;
-            while (i > base && stack[i - 1].key < pending.key) {
-                stack[i] = stack[i - 1];
-                --i;
-            }
-            stack[i] = pending;
+            push_pending<AnyHit>(stack, base, top, pending, &Entry::key);
         }
     }
 }

@@ -3,9 +3,9 @@
 // each visit opens a node's family, tests its 9 spheres and 9 child bounds in lanes
 // (family_visit.h), and pushes the children met nearest entry last, so that they pop first
 // (an any-hit walk in child order: push_pending()); entries that lie beyond the closest hit
-// are dropped when popped. A walk is stepped a family
-// at a time, so that several rays can be kept in flight (interleave.h). It starts from where
-// the group's shared first visits left its ray (nine_group_start.h). Per-ISA code.
+// are dropped when popped. A walk is stepped a family at a time, so that several rays can be
+// kept in flight (interleave.h). It starts from where the group's shared first visits left
+// its ray (nine_group_start.h). Per-ISA code.
 
 #include <cstdint>
 #include <cstring>
@@ -109,7 +109,8 @@ struct SingleWalker {
             [&](int j, float along, float disc) {
                 const auto node = family.child(j);
                 source.prefetch(node);
-                push_pending<AnyHit>(stack, base, top, Entry{along, disc, node, depth});
+                push_pending<AnyHit>(stack, base, top, Entry{along, disc, node, depth},
+                                     &Entry::along);
             });
         if (ended) top = 0;
     }
