@@ -14,6 +14,16 @@
 
 namespace sphereflake::SPHEREFLAKE_ISA_NS {
 
+/// A walk's answer for one ray: the sphere, its float t, its float centre and depth.
+template <typename Id>
+struct WalkFound {
+    static constexpr Id kNone = std::numeric_limits<Id>::max();
+    float t = 0;
+    Id id = kNone;
+    glm::vec3 centre{0.0f};
+    int depth = 0;
+};
+
 /// What a walk found for each lane of a group: the float t, the sphere and its centre and
 /// radius as stored, and 1.0 / double(radius) (the same for every sphere of a depth, so a
 /// layout keeps it per depth instead of dividing per hit). `Id` is the layout's own id: the

@@ -33,7 +33,7 @@ struct NineWalk {
 
     template <bool AnyHit, bool Count, typename Result>
     void groups(std::span<const Ray> rays, Result&& result, TraversalCounts* counts) const {
-        const float near_sq = packet_near_sq(s.depths[std::size_t(s.level - 1)].radius);
+        const float near_sq = packet_near_sq<AnyHit>(s.depths[std::size_t(s.level - 1)].radius);
         for (std::size_t k0 = 0; k0 < rays.size(); k0 += W) {
             const int n = static_cast<int>(std::min<std::size_t>(W, rays.size() - k0));
             UInts<W> ignore32;  // the stored layouts' narrowed ids
@@ -46,10 +46,12 @@ struct NineWalk {
             const auto depth_of = [&](int d) -> const auto& {
                 return s.depths[std::size_t(d)];
             };
-            if (walks_as_packet<W>(s.rule, frays, near_sq)) {
+            if (const GroupWalk how = group_walk<AnyHit, W>(s.rule, frays, near_sq);
+                how != GroupWalk::kSingle) {
                 Source source(s);
                 PacketHits hits = make_hits(frays, ignore);
-                walk_packet<AnyHit, Count>(source, frays, hits, counts);
+                walk_packet<AnyHit, Count>(source, frays, hits, counts,
+                                           how == GroupWalk::kPacketSplits ? kSingleAtMost : 0);
                 hits.template write<!AnyHit && !Count>(found, n, depth_of);
             } else {
                 GroupStart<W, Source> start;

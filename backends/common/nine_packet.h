@@ -11,6 +11,7 @@
 #include <cstdint>
 
 #include "backends/common/family_visit.h"
+#include "backends/common/nine_hand_off.h"
 #include "backends/common/packet_beam.h"
 #include "backends/common/packet_sinks.h"
 #include "backends/common/sphere_lanes.h"
@@ -29,10 +30,12 @@ struct PacketEntry {
     std::int32_t depth;
 };
 
-/// Walks the rays of `r` through `source`'s flake; `hits` takes what each finds.
+/// Walks the rays of `r` through `source`'s flake; `hits` takes what each finds. At a node
+/// where no more than `single_at_most` rays are left, they walk its subtree one at a time
+/// (nine_hand_off.h); 0 keeps every visit a packet's.
 template <bool AnyHit, bool Count, int W, typename Source, typename Hits>
-void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
-                 TraversalCounts* counts) {
+void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits, TraversalCounts* counts,
+                 int single_at_most) {
     using Id = typename Source::Id;
     using Entry = PacketEntry<W, typename Source::Node>;
     if constexpr (Count) ++counts->packets;
@@ -78,6 +81,11 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
                                 cmp_bits<Cmp::kGt, W>(to_far * to_far, popped.disc);
         const unsigned active = popped.rays & live & ~beyond;
         if (!active) continue;
+        if (__builtin_popcount(active) <= single_at_most) {
+            walk_singly<AnyHit, Count>(source, r, popped, active, hits, closest, live, counts);
+            if (AnyHit && !live) return;
+            continue;
+        }
         const typename Source::Node node = popped.node;
         const int depth = popped.depth + 1;  // the children's depth
         const auto& child = source.depth(depth);

@@ -9,11 +9,11 @@
 
 #include <cstdint>
 #include <cstring>
-#include <limits>
 
 #include <glm/vec3.hpp>
 
 #include "backends/common/family_visit.h"
+#include "backends/common/found_lanes.h"
 #include "backends/common/interleave.h"
 #include "core/float_ray.h"
 
@@ -26,16 +26,6 @@ struct WalkEntry {
     float disc;   ///< bound_sq - miss_sq: with `along`, where the ray enters the bound
     Node node;
     std::int32_t depth;
-};
-
-/// A walk's answer for one ray: the sphere, its float t, its float centre and depth.
-template <typename Id>
-struct WalkFound {
-    static constexpr Id kNone = std::numeric_limits<Id>::max();
-    float t = 0;
-    Id id = kNone;
-    glm::vec3 centre{0.0f};
-    int depth = 0;
 };
 
 template <bool AnyHit, bool Count, typename Source>

@@ -71,6 +71,17 @@ struct LaneHits {
         }
     }
 
+    /// Lane l's ignored sphere and its hit so far, as a single walk holds them, and the
+    /// hit a single walk found for it (nine_hand_off.h).
+    Id ignored(int l) const { return ignore[l]; }
+    WalkFound<Id> lane(int l) const {
+        return {t[l], id[l], glm::vec3(cx[l], cy[l], cz[l]), static_cast<int>(depth[l])};
+    }
+    void set_lane(int l, const WalkFound<Id>& f) {
+        t[l] = f.t, id[l] = f.id, cx[l] = f.centre.x, cy[l] = f.centre.y, cz[l] = f.centre.z;
+        depth[l] = static_cast<std::uint32_t>(f.depth);
+    }
+
     /// The answers of lanes [0, n) into `found`; with `spheres`, each hit's centre and its
     /// depth's radius (depth_of(d) gives the row).
     template <bool Spheres, typename DepthOf>
@@ -126,6 +137,12 @@ struct ScalarHits {
             }
         }
         return AnyHit && !live;
+    }
+
+    Id ignored(int l) const { return ignore[l]; }
+    WalkFound<Id> lane(int l) const { return {t[l], id[l], centre[l], depth[l]}; }
+    void set_lane(int l, const WalkFound<Id>& f) {
+        t[l] = f.t, id[l] = f.id, centre[l] = f.centre, depth[l] = f.depth;
     }
 
     template <bool Spheres, typename DepthOf>
