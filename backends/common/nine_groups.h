@@ -50,8 +50,10 @@ struct NineWalk {
                 how != GroupWalk::kSingle) {
                 Source source(s);
                 PacketHits hits = make_hits(frays, ignore);
-                walk_packet<AnyHit, Count>(source, frays, hits, counts,
-                                           how == GroupWalk::kPacketSplits ? kSingleAtMost : 0);
+                if (how == GroupWalk::kPacketSplits)
+                    walk_packet<AnyHit, Count, true>(source, frays, hits, counts);
+                else
+                    walk_packet<AnyHit, Count, false>(source, frays, hits, counts);
                 hits.template write<!AnyHit && !Count>(found, n, depth_of);
             } else {
                 GroupStart<W, Source> start;

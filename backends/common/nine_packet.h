@@ -14,6 +14,7 @@
 #include "backends/common/nine_hand_off.h"
 #include "backends/common/packet_beam.h"
 #include "backends/common/packet_sinks.h"
+#include "backends/common/ray_coherence.h"
 #include "backends/common/sphere_lanes.h"
 
 namespace sphereflake::SPHEREFLAKE_ISA_NS {
@@ -30,12 +31,13 @@ struct PacketEntry {
     std::int32_t depth;
 };
 
-/// Walks the rays of `r` through `source`'s flake; `hits` takes what each finds. At a node
-/// where no more than `single_at_most` rays are left, they walk its subtree one at a time
-/// (nine_hand_off.h); 0 keeps every visit a packet's.
-template <bool AnyHit, bool Count, int W, typename Source, typename Hits>
-void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits, TraversalCounts* counts,
-                 int single_at_most) {
+/// Walks the rays of `r` through `source`'s flake; `hits` takes what each finds. A packet
+/// that `Splits` hands its rays to single walks at a node where kSingleAtMost or fewer are
+/// left (nine_hand_off.h). The choice is made at compile time: a test in the loop, never
+/// taken, made coherent packets 7% slower (primary rays).
+template <bool AnyHit, bool Count, bool Splits, int W, typename Source, typename Hits>
+void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
+                 TraversalCounts* counts) {
     using Id = typename Source::Id;
     using Entry = PacketEntry<W, typename Source::Node>;
     if constexpr (Count) ++counts->packets;
@@ -81,7 +83,7 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits, Traversa
                                 cmp_bits<Cmp::kGt, W>(to_far * to_far, popped.disc);
         const unsigned active = popped.rays & live & ~beyond;
         if (!active) continue;
-        if (__builtin_popcount(active) <= single_at_most) {
+        if (Splits && __builtin_popcount(active) <= kSingleAtMost) {
             walk_singly<AnyHit, Count>(source, r, popped, active, hits, closest, live, counts);
             if (AnyHit && !live) return;
             continue;
