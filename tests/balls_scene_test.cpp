@@ -31,7 +31,7 @@ void expect_same_picture(const Image& want, const Image& got, const std::string&
 class BallsEveryOracleBackend : public testing::TestWithParam<std::string> {};
 
 // Reflections carry the incoherent rays: every variant meets them (walk=auto puts them on
-// the single-ray walk, walk=packet forces packets on them).
+// packets that split into single walks, walk=single and walk=packet force one walk).
 TEST_P(BallsEveryOracleBackend, RendersItsOraclesPictureToTheBit) {
     const BackendInfo& info = *find_backend(GetParam());
     std::vector<std::string> specs = test::variant_specs(info.key);

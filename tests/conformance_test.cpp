@@ -20,8 +20,8 @@ namespace {
 constexpr std::size_t kRaysPerLevel = 100000;
 constexpr std::uint64_t kSeed = 20051213;
 constexpr test::RayOrigins kAllOrigins[] = {
-    test::RayOrigins::kOutside, test::RayOrigins::kInside, test::RayOrigins::kFar,
-    test::RayOrigins::kSurface, test::RayOrigins::kGrazing};
+    test::RayOrigins::kOutside, test::RayOrigins::kInside,  test::RayOrigins::kFar,
+    test::RayOrigins::kSurface, test::RayOrigins::kGrazing, test::RayOrigins::kScattered};
 
 /// Runs a batch query in parallel chunks: the oracles are slow.
 template <typename Query>
@@ -77,7 +77,9 @@ TEST_P(ConformanceTest, MatchesOracleOnRandomRays) {
         std::size_t hits = 0;
         for (const Hit& h : want) hits += h.hit();
         // The ray sets must exercise hits, not only misses.
-        if (origins != test::RayOrigins::kSurface || level > 1) {
+        const bool leave_the_root =
+            origins == test::RayOrigins::kSurface || origins == test::RayOrigins::kScattered;
+        if (!leave_the_root || level > 1) {
             EXPECT_GT(hits, rays.size() / 20) << test::to_string(origins);
         }
         for (std::size_t s = 0; s < specs.size(); ++s) {

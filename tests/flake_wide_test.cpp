@@ -6,6 +6,7 @@
 #include "backends/common/isa.h"
 #include "backends/registry.h"
 #include "core/flake.h"
+#include "tests/random_rays.h"
 #include "tests/test_support.h"
 
 namespace sphereflake {
@@ -74,6 +75,20 @@ TEST(FlakeWide, CountsFamiliesAndTests) {
             EXPECT_EQ(counts->packets, 0u) << spec;
         }
     }
+}
+
+// Rays leaving nearby points of one sphere in scattered directions, as reflections do, walk
+// as packets under walk=auto that hand their rays to single walks where they part: as many
+// packets as walk=packet's, fewer packet visits. (Their answers: conformance_test.cpp.)
+TEST(FlakeWide, ScatteredPacketsSplitIntoSingleWalks) {
+    const std::vector<Ray> rays = test::random_rays(test::RayOrigins::kScattered, 1024, 7, 5);
+    const auto split = test::build_backend("flake-wide", 5)->count_traversal(rays, false);
+    const auto whole =
+        test::build_backend("flake-wide:walk=packet", 5)->count_traversal(rays, false);
+    ASSERT_TRUE(split && whole);
+    EXPECT_GT(split->packets, 0u);
+    EXPECT_EQ(split->packets, whole->packets);
+    EXPECT_LT(split->packet_nodes, whole->packet_nodes);
 }
 
 }  // namespace

@@ -78,6 +78,8 @@ const char* to_string(RayOrigins origins) {
             return "surface";
         case RayOrigins::kGrazing:
             return "grazing";
+        case RayOrigins::kScattered:
+            return "scattered";
     }
     return "?";
 }
@@ -86,13 +88,16 @@ std::vector<Ray> random_rays(RayOrigins origins, std::size_t count, std::uint64_
                              int level, Placement placement) {
     SeededRandom random(seed);
     std::vector<FlakeNode> spheres;
-    if (origins == RayOrigins::kSurface || origins == RayOrigins::kGrazing) {
+    if (origins == RayOrigins::kSurface || origins == RayOrigins::kGrazing ||
+        origins == RayOrigins::kScattered) {
         spheres.resize(flake_sphere_count(level));
         generate_flake(FlakeLayout(level, placement),
                        [&](const FlakeNode& n) { spheres[n.index] = n; });
     }
     std::vector<Ray> rays(count);
     Bundle bundle;
+    const FlakeNode* left = nullptr;  ///< the sphere a scattered bundle leaves
+    glm::dvec3 around{0.0};           ///< about where on it
     for (std::size_t k = 0; k < rays.size(); ++k) {
         Ray& ray = rays[k];
         switch (origins) {
@@ -121,6 +126,19 @@ std::vector<Ray> random_rays(RayOrigins origins, std::size_t count, std::uint64_
                 if (k % kBundleSize == 0) bundle = start_bundle(random, spheres);
                 ray = grazing_ray(random, bundle);
                 break;
+            case RayOrigins::kScattered: {
+                if (k % kBundleSize == 0) {
+                    left = &spheres[random.below(spheres.size())];
+                    around = random.unit_vector();
+                }
+                // Points within about a third of a radius of each other.
+                const glm::dvec3 normal = normalize(around + random.unit_vector() * 0.3);
+                ray.origin = left->center + normal * left->radius;
+                ray.direction = random.unit_vector();
+                if (dot(ray.direction, normal) < 0) ray.direction = -ray.direction;
+                ray.ignore_sphere = left->index;
+                break;
+            }
         }
         // One ray in four searches a random segment only.
         if (random.below(4) == 0) {
@@ -134,7 +152,7 @@ std::vector<Ray> random_rays(RayOrigins origins, std::size_t count, std::uint64_
         // SPD's flake is half the 2005 one (root radius 0.5): the rays about its ball are
         // the same rays made half as large, so they meet it as often.
         if (placement == Placement::kSpd && origins != RayOrigins::kSurface &&
-            origins != RayOrigins::kGrazing) {
+            origins != RayOrigins::kGrazing && origins != RayOrigins::kScattered) {
             ray.origin *= 0.5;
             ray.tnear *= 0.5;
             ray.tfar *= 0.5;

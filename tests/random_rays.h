@@ -24,12 +24,18 @@ enum class RayOrigins {
     /// children for a whole bundle when no ray can come near them; these rays check that
     /// it never skips one a ray would have hit.
     kGrazing,
+    /// Bundles of 16 rays (aligned to 16) leaving points of one sphere near each other, in
+    /// directions scattered over the hemisphere of each point's normal, ignoring the sphere:
+    /// as the balls scene's reflections leave a sphere. Their packets split into single
+    /// walks where the rays part (backends/common/nine_hand_off.h); these rays check that
+    /// the hand-off is exact.
+    kScattered,
 };
 
 const char* to_string(RayOrigins origins);
 
 /// `count` rays of one kind; some carry a random segment (tnear, tfar) instead of (0, inf).
-/// `kSurface` and `kGrazing` need the level and placement to pick spheres from.
+/// `kSurface`, `kGrazing` and `kScattered` need the level and placement to pick spheres from.
 std::vector<Ray> random_rays(RayOrigins origins, std::size_t count, std::uint64_t seed,
                              int level, Placement placement = Placement::k2005);
 

@@ -50,8 +50,9 @@ struct NineWalk {
                 how != GroupWalk::kSingle) {
                 Source source(s);
                 PacketHits hits = make_hits(frays, ignore);
+                // Only closest-hit packets split (coherence()): any-hit ones get no such code.
                 if (how == GroupWalk::kPacketSplits)
-                    walk_packet<AnyHit, Count, true>(source, frays, hits, counts);
+                    walk_packet<AnyHit, Count, !AnyHit>(source, frays, hits, counts);
                 else
                     walk_packet<AnyHit, Count, false>(source, frays, hits, counts);
                 hits.template write<!AnyHit && !Count>(found, n, depth_of);

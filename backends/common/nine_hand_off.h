@@ -42,11 +42,11 @@ using HandOffSource = std::conditional_t<kCopiedSource<Source>, Source, SharedSo
 
 /// Walks each ray of `lanes` (bits of the packet `r`) through the subtree of `e`, a pending
 /// entry all of them met, from its closest hit so far; `hits` and `closest` take what each
-/// finds, and an any-hit ray that finds a blocker leaves `live`.
-template <bool AnyHit, bool Count, int W, typename Source, typename Entry, typename Hits>
+/// finds. Closest-hit walks only: any-hit packets do not split (ray_coherence.h).
+template <bool Count, int W, typename Source, typename Entry, typename Hits>
 void walk_singly(Source& source, const FloatRayLanes<W>& r, const Entry& e, unsigned lanes,
-                 Hits& hits, Floats<W>& closest, unsigned& live, TraversalCounts* counts) {
-    using Walker = SingleWalker<AnyHit, Count, HandOffSource<Source>>;
+                 Hits& hits, Floats<W>& closest, TraversalCounts* counts) {
+    using Walker = SingleWalker<false, Count, HandOffSource<Source>>;
     for (; lanes; lanes &= lanes - 1) {
         const int l = __builtin_ctz(lanes);
         Walker w;
@@ -62,14 +62,7 @@ void walk_singly(Source& source, const FloatRayLanes<W>& r, const Entry& e, unsi
         w.stack[0] = {e.along[l], e.disc[l], e.node, e.depth};
         while (!w.done()) w.step(counts);
         hits.set_lane(l, w.found);
-        if constexpr (AnyHit) {
-            if (w.found.id != w.found.kNone) {  // as LaneHits::offer() retires a blocked ray
-                live &= ~(1u << l);
-                closest[l] = -INFINITY;
-            }
-        } else {
-            closest[l] = w.closest;
-        }
+        closest[l] = w.closest;
     }
 }
 

@@ -31,13 +31,14 @@ struct PacketEntry {
     std::int32_t depth;
 };
 
-/// Walks the rays of `r` through `source`'s flake; `hits` takes what each finds. A packet
-/// that `Splits` hands its rays to single walks at a node where kSingleAtMost or fewer are
-/// left (nine_hand_off.h). The choice is made at compile time: a test in the loop, never
-/// taken, made coherent packets 7% slower (primary rays).
+/// Walks the rays of `r` through `source`'s flake; `hits` takes what each finds. A
+/// closest-hit packet that `Splits` hands its rays to single walks at a node where
+/// kSingleAtMost or fewer are left (nine_hand_off.h). The choice is made at compile time: a
+/// test in the loop, never taken, made coherent packets 7% slower (primary rays).
 template <bool AnyHit, bool Count, bool Splits, int W, typename Source, typename Hits>
 void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
                  TraversalCounts* counts) {
+    static_assert(!(AnyHit && Splits), "only closest-hit packets split (ray_coherence.h)");
     using Id = typename Source::Id;
     using Entry = PacketEntry<W, typename Source::Node>;
     if constexpr (Count) ++counts->packets;
@@ -84,8 +85,7 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
         const unsigned active = popped.rays & live & ~beyond;
         if (!active) continue;
         if (Splits && __builtin_popcount(active) <= kSingleAtMost) {
-            walk_singly<AnyHit, Count>(source, r, popped, active, hits, closest, live, counts);
-            if (AnyHit && !live) return;
+            walk_singly<Count>(source, r, popped, active, hits, closest, counts);
             continue;
         }
         const typename Source::Node node = popped.node;

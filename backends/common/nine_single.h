@@ -5,7 +5,8 @@
 // (an any-hit walk in child order: push_pending()); entries that lie beyond the closest hit
 // are dropped when popped. A walk is stepped a family at a time, so that several rays can be
 // kept in flight (interleave.h). It starts from where the group's shared first visits left
-// its ray (nine_group_start.h). Per-ISA code.
+// its ray (nine_group_start.h), or at the node where a packet handed it on
+// (nine_hand_off.h). Per-ISA code.
 
 #include <cstdint>
 #include <cstring>

@@ -28,8 +28,10 @@ inline constexpr float kPacketMaxOriginDistance = 4.0f;
 /// (kSingleAtMost).
 inline constexpr float kPacketNearOrigins = 1.0f;
 /// A packet of scattered rays goes on as single walks at a node where this many rays or
-/// fewer are left.
-inline constexpr int kSingleAtMost = 4;
+/// fewer are left: a quarter of the packet (4 of 16 measured best with AVX-512,
+/// docs/experiments.md, 2026-12-21; 2 of 8 with AVX2 and 1 of 4 with SSE2 follow it, so that
+/// a narrow packet still shares the top of its walk).
+inline constexpr int kSingleAtMost = kWidth / 4;
 /// Any-hit groups whose origins lie this many leaf radii apart or nearer walk as a packet
 /// to the end, whatever their directions.
 inline constexpr float kPacketNearLeafRadii = 32.0f;
