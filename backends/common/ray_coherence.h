@@ -44,7 +44,8 @@ enum class GroupWalk {
 };
 
 /// The squared origin spread under which a group walks as a packet whatever its
-/// directions, for a flake whose leaves have radius `leaf_radius`.
+/// directions, for a flake whose leaves have radius `leaf_radius`: kPacketNearLeafRadii of
+/// them for an any-hit walk, kPacketNearOrigins at every level for a closest-hit one.
 template <bool AnyHit>
 inline float packet_near_sq(float leaf_radius) {
     const float near = AnyHit ? kPacketNearLeafRadii * leaf_radius : kPacketNearOrigins;
