@@ -54,12 +54,8 @@ void walk_singly(Source& source, const FloatRayLanes<W>& r, const Entry& e, unsi
             w.source = source;
         else
             w.source = SharedSource<Source>{&source};
-        w.r = SplatRay<W>(r.ray(l));
-        w.ignore = hits.ignored(l);
-        w.found = hits.lane(l);
-        w.closest = closest[l];
-        w.top = 1;
-        w.stack[0] = {e.along[l], e.disc[l], e.node, e.depth};
+        w.start_at({e.along[l], e.disc[l], e.node, e.depth}, r.ray(l), hits.ignored(l),
+                   hits.lane(l), closest[l]);
         while (!w.done()) w.step(counts);
         hits.set_lane(l, w.found);
         closest[l] = w.closest;

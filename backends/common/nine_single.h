@@ -52,15 +52,19 @@ struct SingleWalker {
     template <typename Start>
     void resume(const Start& g, int l, const FloatRay& ray, Id ignored) {
         source.adopt(g.source);
-        r = SplatRay<W>(ray);
-        ignore = ignored;
-        found = g.found[l];
-        closest = g.closest[l];
+        take_ray(ray, ignored, g.found[l], g.closest[l]);
         top = g.top[l];
         // All of the group's slots, not `top` of them: a copy of fixed size is a few vector
         // moves, where a variable one is a call.
         static_assert(sizeof g.stack[l] <= sizeof stack);
         std::memcpy(stack, g.stack[l], sizeof g.stack[l]);
+    }
+
+    /// Carries on from the node of `e`, where a packet handed ray `ray` on (nine_hand_off.h).
+    void start_at(const Entry& e, const FloatRay& ray, Id ignored, const Found& f, float c) {
+        take_ray(ray, ignored, f, c);
+        top = 1;
+        stack[0] = e;
     }
 
     /// Pops pending entries until one is not beyond the closest hit, and visits it.
@@ -104,6 +108,15 @@ struct SingleWalker {
                                      &Entry::along);
             });
         if (ended) top = 0;
+    }
+
+  private:
+    /// The ray, its ignored sphere and its hit so far, as every start sets them.
+    void take_ray(const FloatRay& ray, Id ignored, const Found& f, float c) {
+        r = SplatRay<W>(ray);
+        ignore = ignored;
+        found = f;
+        closest = c;
     }
 };
 
