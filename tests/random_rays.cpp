@@ -64,6 +64,12 @@ Ray grazing_ray(SeededRandom& random, const Bundle& b) {
     return Ray{b.origin, normalize(b.center + side * pass - b.origin)};
 }
 
+/// The kinds whose rays are placed from the flake's own spheres (so already at its scale).
+bool picks_spheres(RayOrigins origins) {
+    return origins == RayOrigins::kSurface || origins == RayOrigins::kGrazing ||
+           origins == RayOrigins::kScattered;
+}
+
 }  // namespace
 
 const char* to_string(RayOrigins origins) {
@@ -88,8 +94,7 @@ std::vector<Ray> random_rays(RayOrigins origins, std::size_t count, std::uint64_
                              int level, Placement placement) {
     SeededRandom random(seed);
     std::vector<FlakeNode> spheres;
-    if (origins == RayOrigins::kSurface || origins == RayOrigins::kGrazing ||
-        origins == RayOrigins::kScattered) {
+    if (picks_spheres(origins)) {
         spheres.resize(flake_sphere_count(level));
         generate_flake(FlakeLayout(level, placement),
                        [&](const FlakeNode& n) { spheres[n.index] = n; });
@@ -151,8 +156,7 @@ std::vector<Ray> random_rays(RayOrigins origins, std::size_t count, std::uint64_
         }
         // SPD's flake is half the 2005 one (root radius 0.5): the rays about its ball are
         // the same rays made half as large, so they meet it as often.
-        if (placement == Placement::kSpd && origins != RayOrigins::kSurface &&
-            origins != RayOrigins::kGrazing && origins != RayOrigins::kScattered) {
+        if (placement == Placement::kSpd && !picks_spheres(origins)) {
             ray.origin *= 0.5;
             ray.tnear *= 0.5;
             ray.tfar *= 0.5;
