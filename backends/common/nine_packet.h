@@ -3,8 +3,9 @@
 // one ray per lane, written once for every family source (family_source.h: stored or placed
 // centres) and hit rule (packet_sinks.h). Each family is opened once for the whole packet;
 // a beam test (packet_beam.h) skips the children no ray of the packet can come near; the
-// others are taken one after the other, each a full-width projection, sphere test and bound
-// test, so each lane does exactly the single walk's tests and the answers are its bits. A
+// others are taken a phase at a time, as a single visit takes them (family_visit.h): every
+// child's full-width projection and sphere test, the hits, then every child's bound test, so
+// each lane does exactly the single walk's tests and the answers are its bits. A
 // pushed child keeps every ray's squared entry test and the mask of rays that met its bound;
 // when it is popped, rays whose closest hit is nearer drop out. Per-ISA code.
 
@@ -111,27 +112,45 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
         }
         const Floats<W> radius_sq = splat<W>(child.radius_sq),
                         bound_sq = splat<W>(child.bound_sq);
-        const int base = top;
+        // In phases, each a loop over a mask of children: every child's projection and
+        // sphere test, then the spheres met, then every child's bound test against the
+        // closest hit after them (as a single visit does), then the pushes. A branch per
+        // child and phase, taken either way, missed one time in four (docs/experiments.md).
+        LaneProjection<W> proj[9];
+        unsigned within[9], met = 0;
         for (unsigned near = near_children; near; near &= near - 1) {
             const int j = __builtin_ctz(near);
             const glm::vec3 c = family.centre(j);
-            const LaneProjection<W> p = project_lanes<W>(ox, oy, oz, dx, dy, dz, splat<W>(c.x),
-                                                         splat<W>(c.y), splat<W>(c.z));
-            // As bits first (a compare straight into a mask register): most children are
-            // missed by the whole packet, and only then is a vector mask built.
-            if (const unsigned within =
-                    cmp_bits<Cmp::kGe, W>(radius_sq - p.miss_sq, splat<W>(0.0f)) & active) {
-                const Floats<W> t = sphere_t_lanes<W>(p, radius_sq, tnear);
-                const Id id = family.first_id + Id(j) * child.id_step;
-                if (hits.template offer<AnyHit>(within, t, tnear, id, c, depth, closest, live))
-                    return;
-            }
-            if (!inner) continue;
-            const Floats<W> disc = bound_sq - p.miss_sq;
-            const unsigned meets =
-                segment_meets_ball_bits<W>(p, disc, tnear, closest) & active & live;
-            if (!meets) continue;
-            const Entry pending{p.along,         disc, meets, p.along[__builtin_ctz(meets)],
+            proj[j] = project_lanes<W>(ox, oy, oz, dx, dy, dz, splat<W>(c.x), splat<W>(c.y),
+                                       splat<W>(c.z));
+            // As bits (a compare straight into a mask register): most children are missed
+            // by the whole packet, and only those met build a vector mask.
+            within[j] =
+                cmp_bits<Cmp::kGe, W>(radius_sq - proj[j].miss_sq, splat<W>(0.0f)) & active;
+            met |= unsigned(within[j] != 0) << j;
+        }
+        for (; met; met &= met - 1) {
+            const int j = __builtin_ctz(met);
+            const Floats<W> t = sphere_t_lanes<W>(proj[j], radius_sq, tnear);
+            const Id id = family.first_id + Id(j) * child.id_step;
+            if (hits.template offer<AnyHit>(within[j], t, tnear, id, family.centre(j), depth,
+                                            closest, live))
+                return;
+        }
+        if (!inner) continue;
+        unsigned meets[9], entered = 0;
+        for (unsigned near = near_children; near; near &= near - 1) {
+            const int j = __builtin_ctz(near);
+            meets[j] = segment_meets_ball_bits<W>(proj[j], bound_sq - proj[j].miss_sq, tnear,
+                                                  closest) &
+                       active & live;
+            entered |= unsigned(meets[j] != 0) << j;
+        }
+        const int base = top;
+        for (; entered; entered &= entered - 1) {
+            const int j = __builtin_ctz(entered);
+            const Entry pending{proj[j].along,   bound_sq - proj[j].miss_sq,
+                                meets[j],        proj[j].along[__builtin_ctz(meets[j])],
                                 family.child(j), depth};
             push_pending<AnyHit>(stack, base, top, pending, &Entry::key);
         }
