@@ -2,7 +2,8 @@
 // A packet of kWidth rays (16 with AVX-512, 8 with AVX2, 4 with SSE2) through a 9-ary flake,
 // one ray per lane, written once for every family source (family_source.h: stored or placed
 // centres) and hit rule (packet_sinks.h). Each family is opened once for the whole packet;
-// a beam test (packet_beam.h) skips the children no ray of the packet can come near; the
+// a beam test (packet_beam.h) skips the children no ray of the packet can come near (a
+// packet of scattered rays, which comes near nearly all of them, tests all nine); the
 // others are taken a phase at a time, as a single visit takes them (family_visit.h): every
 // child's full-width projection and sphere test, the hits, then every child's bound test, so
 // each lane does exactly the single walk's tests and the answers are its bits. A
@@ -70,7 +71,9 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
     }
     if (!live) return;
 
-    const PacketBeam beam = packet_beam<W>(r, traced);
+    // Scattered rays (a packet that splits) pass near every child of nearly every family
+    // they visit (93% at level 6): they test all nine without the beam (docs/experiments.md).
+    const PacketBeam beam = Splits ? PacketBeam{} : packet_beam<W>(r, traced);
     Entry stack[9 * Source::kMaxLevel + 1];
     int top = 0;
     stack[top++] = Entry{tnear, splat<W>(INFINITY), live, 0.0f, source.root(), 0};
@@ -94,12 +97,14 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
         const auto& child = source.depth(depth);
         const bool inner = depth + 1 < source.level();
         const auto family = source.open(node, depth - 1);
-        const unsigned near_children = beam_meets_family<W>(
-            beam,
-            [&](int c, Floats<W>& x, Floats<W>& y, Floats<W>& z) {
-                family.centres(c, x, y, z);
-            },
-            child.reach);
+        const unsigned near_children =
+            Splits ? 0x1ffu
+                   : beam_meets_family<W>(
+                         beam,
+                         [&](int c, Floats<W>& x, Floats<W>& y, Floats<W>& z) {
+                             family.centres(c, x, y, z);
+                         },
+                         child.reach);
         if constexpr (Count) {
             // Each ray tests the children the beam comes near (once for the whole packet,
             // counted as one bound test per child and packet), not all nine.
