@@ -119,8 +119,9 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
                         bound_sq = splat<W>(child.bound_sq);
         // In phases, each a loop over a mask of children: every child's projection and
         // sphere test, then the spheres met, then every child's bound test against the
-        // closest hit after them (as a single visit does), then the pushes. A branch per
-        // child and phase, taken either way, missed one time in four (docs/experiments.md).
+        // closest hit after them (as a single visit does), then the pushes. Taken a child at
+        // a time, the branches on "some ray meets the sphere" and "some ray meets the bound"
+        // went either way, missed one time in four (docs/experiments.md, session 17).
         LaneProjection<W> proj[9];
         unsigned within[9], met = 0;
         for (unsigned near = near_children; near; near &= near - 1) {
@@ -143,18 +144,18 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
                 return;
         }
         if (!inner) continue;
+        const auto disc = [&](int j) { return bound_sq - proj[j].miss_sq; };
         unsigned meets[9], entered = 0;
         for (unsigned near = near_children; near; near &= near - 1) {
             const int j = __builtin_ctz(near);
-            meets[j] = segment_meets_ball_bits<W>(proj[j], bound_sq - proj[j].miss_sq, tnear,
-                                                  closest) &
-                       active & live;
+            meets[j] =
+                segment_meets_ball_bits<W>(proj[j], disc(j), tnear, closest) & active & live;
             entered |= unsigned(meets[j] != 0) << j;
         }
         const int base = top;
         for (; entered; entered &= entered - 1) {
             const int j = __builtin_ctz(entered);
-            const Entry pending{proj[j].along,   bound_sq - proj[j].miss_sq,
+            const Entry pending{proj[j].along,   disc(j),
                                 meets[j],        proj[j].along[__builtin_ctz(meets[j])],
                                 family.child(j), depth};
             push_pending<AnyHit>(stack, base, top, pending, &Entry::key);
