@@ -18,6 +18,7 @@ add_library(sphereflake_core STATIC
     memory.cpp
     renderer.cpp
     corner_camera.cpp
+    light_directions.cpp
     nff_export.cpp
     scene_renderer.cpp
     scene.cpp

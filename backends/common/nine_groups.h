@@ -34,6 +34,7 @@ struct NineWalk {
     template <bool AnyHit, bool Count, typename Result>
     void groups(std::span<const Ray> rays, Result&& result, TraversalCounts* counts) const {
         const float near_sq = packet_near_sq<AnyHit>(s.depths[std::size_t(s.level - 1)].radius);
+        const Source root(s);
         for (std::size_t k0 = 0; k0 < rays.size(); k0 += W) {
             const int n = static_cast<int>(std::min<std::size_t>(W, rays.size() - k0));
             UInts<W> ignore32;  // the stored layouts' narrowed ids
@@ -46,6 +47,10 @@ struct NineWalk {
             const auto depth_of = [&](int d) -> const auto& {
                 return s.depths[std::size_t(d)];
             };
+            if (misses_flake(root, frays)) {
+                result(k0, lanes, frays, found);
+                continue;
+            }
             if (const GroupWalk how = group_walk<AnyHit, W>(s.rule, frays, near_sq);
                 how != GroupWalk::kSingle) {
                 Source source(s);
@@ -76,6 +81,23 @@ struct NineWalk {
     }
 
   private:
+    /// True when no ray of the group comes within the root's sphere or meets its bound, as
+    /// the walks' first tests decide it (so a group that misses the flake, as the sky's and
+    /// most of the floor's rays do, is answered before any walk is chosen or set up).
+    static bool misses_flake(const Source& source, const FloatRayLanes<W>& r) {
+        const unsigned traced = r.traceable & ((r.n >= 32 ? 0u : 1u << r.n) - 1);
+        const glm::vec3 c = source.root_center();
+        const LaneProjection<W> p = project_lanes<W>(
+            r.ox, r.oy, r.oz, r.dx, r.dy, r.dz, splat<W>(c.x), splat<W>(c.y), splat<W>(c.z));
+        const auto& root = source.depth(0);
+        const unsigned near_sphere =
+            cmp_bits<Cmp::kGe, W>(splat<W>(root.radius_sq) - p.miss_sq, splat<W>(0.0f));
+        if (traced & near_sphere) return false;
+        if (source.level() == 1) return true;
+        const LaneSpan<W> span = ball_span_lanes<W>(p, splat<W>(root.bound_sq));
+        return !(traced & mask_bits<W>((span.entry < r.tfar) & (span.exit > r.tnear)));
+    }
+
     static PacketHits make_hits(const FloatRayLanes<W>& frays, const Id* ignore) {
         if constexpr (std::is_constructible_v<PacketHits, const FloatRayLanes<W>&>)
             return PacketHits(frays);
