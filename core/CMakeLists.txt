@@ -18,7 +18,6 @@ add_library(sphereflake_core STATIC
     memory.cpp
     renderer.cpp
     corner_camera.cpp
-    light_directions.cpp
     nff_export.cpp
     scene_renderer.cpp
     scene.cpp

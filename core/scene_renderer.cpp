@@ -11,7 +11,6 @@
 #include <tbb/parallel_for.h>
 
 #include "core/corner_camera.h"
-#include "core/light_directions.h"
 #include "core/surface_shading.h"
 
 namespace sphereflake {
@@ -58,24 +57,9 @@ struct CornerTracer {
     std::vector<Hit> hits;
     std::vector<std::uint8_t> blocked;
     std::vector<std::size_t> reached;  ///< the shadow rays of a batch that reach their light
-    /// A generation's hit, as its shadow rays need it: where they leave from (`from`, whose
-    /// direction is the normal) and what a light adds to which corner; its point, normal and
-    /// reflected direction are in `points`, a coordinate per array (toward_light()).
-    struct LitPoint {
-        Ray from;
-        glm::dvec3 weight;
-        const Surface* surface;
-        std::size_t corner;
-    };
-    std::vector<LitPoint> lit;
-    LitPoints points;
-    TowardLight toward;  ///< of the light whose rays are being made
     /// A generation's shadow rays toward one light, traced as one batch per light: rays from
     /// neighbouring points to one light share their paths (packet walks can take them),
-    /// where a hit's three rays do not. Made a light at a time, after the hits are shaded,
-    /// so that the square roots and divisions of a light's rays are taken several points
-    /// per instruction (toward_light()); made a hit at a time, each ray's slot waited on
-    /// those of the ray before (docs/experiments.md).
+    /// where a hit's three rays do not.
     struct ToLight {
         /// Sized for one ray per hit and written at `count` whether or not the ray is kept,
         /// so that the light loop has no branch on which lights a point faces: those
@@ -83,10 +67,12 @@ struct CornerTracer {
         /// division in flight (docs/experiments.md).
         std::size_t count = 0;
         std::vector<Ray> rays;
+        std::vector<std::size_t> corner;
         /// What each ray adds when not blocked, worked out only then: the highlight's pow
         /// is the renderer's costliest call, and a blocked ray needs none of it.
         struct Term {
-            std::size_t point;  ///< into `lit`
+            glm::dvec3 weight;
+            const Surface* surface;
             double n_dot_l, r_dot_l;
         };
         std::vector<Term> light;
@@ -113,14 +99,16 @@ struct CornerTracer {
             hits.resize(rays.size());
             backend->intersect(rays, hits);
             next_rays.clear(), next_paths.clear();
-            if (lit.size() < rays.size())
-                lit.resize(rays.size()), points.resize(rays.size()), toward.resize(rays.size());
+            to_light.resize(scene->lights.size());
+            for (ToLight& t : to_light) {
+                t.count = 0;
+                if (t.rays.size() < rays.size())
+                    t.rays.resize(rays.size()), t.corner.resize(rays.size()),
+                        t.light.resize(rays.size());
+            }
             for (std::size_t k = 0; k < rays.size(); ++k)
                 shade(rays[k], hits[k], paths[k], depth, rule);
             counts.hits[d] += hit_count;
-            to_light.resize(scene->lights.size());
-            for (std::size_t li = 0; li < to_light.size(); ++li)
-                make_shadow_rays(scene->lights[li], to_light[li]);
             hit_count = 0;
             if (capture)
                 capture->reflected.insert(capture->reflected.end(), next_rays.begin(),
@@ -145,9 +133,8 @@ struct CornerTracer {
                     const std::size_t m = reached[i];
                     if (floor_blocks(t.rays[m])) continue;
                     const ToLight::Term& l = t.light[m];
-                    const LitPoint& q = lit[l.point];
-                    colours[q.corner] +=
-                        q.weight * light_term(*q.surface, intensity, l.n_dot_l, l.r_dot_l);
+                    colours[t.corner[m]] +=
+                        l.weight * light_term(*l.surface, intensity, l.n_dot_l, l.r_dot_l);
                 }
             }
             std::swap(rays, next_rays), std::swap(paths, next_paths);
@@ -180,28 +167,24 @@ struct CornerTracer {
         // its point.
         const Ray from = on_floor ? Ray{p, n, 0.0, kInfinity, kNoSphere}
                                   : leaving_ray(p, n, hit.sphere, rule);
-        lit[hit_count - 1] = {from, path.weight, &s, path.corner};
-        points.set(hit_count - 1, p, n, r);
+        for (std::size_t li = 0; li < scene->lights.size(); ++li) {
+            const glm::dvec3 to = scene->lights[li] - p;
+            const double distance = std::sqrt(dot(to, to));
+            const glm::dvec3 l = to * (1.0 / distance);
+            const double n_dot_l = dot(n, l);
+            ToLight& t = to_light[li];
+            Ray& sr = t.rays[t.count];
+            sr = from;
+            sr.direction = l, sr.tfar = distance;
+            t.corner[t.count] = path.corner;
+            t.light[t.count] = {path.weight, &s, n_dot_l, dot(r, l)};
+            t.count += n_dot_l > 0;
+        }
         if (s.ks > 0 && depth < scene->max_depth) {
             Ray reflected = from;
             reflected.direction = r;
             next_rays.push_back(reflected);
             next_paths.push_back({path.corner, path.weight * s.ks});
-        }
-    }
-
-    /// The shadow rays of this generation's hits toward `light`.
-    void make_shadow_rays(const glm::dvec3& light, ToLight& t) {
-        if (t.rays.size() < hit_count) t.rays.resize(hit_count), t.light.resize(hit_count);
-        toward_light(light, points, hit_count, toward);
-        t.count = 0;
-        for (std::size_t h = 0; h < hit_count; ++h) {
-            Ray& sr = t.rays[t.count];
-            sr = lit[h].from;
-            sr.direction = glm::dvec3(toward.lx[h], toward.ly[h], toward.lz[h]);
-            sr.tfar = toward.distance[h];
-            t.light[t.count] = {h, toward.n_dot_l[h], toward.r_dot_l[h]};
-            t.count += toward.n_dot_l[h] > 0;
         }
     }
 
