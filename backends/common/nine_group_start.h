@@ -42,7 +42,7 @@ void start_group(GroupStart<W, Source>& g, const FloatRayLanes<W>& r,
     using Entry = typename GroupStart<W, Source>::Entry;
     Source& source = g.source;
     const UInts<W> zero_u{};
-    const unsigned traced_bits = r.traceable & ((r.n >= 32 ? 0u : 1u << r.n) - 1);
+    const unsigned traced_bits = r.traceable;  // lanes from n on are never traceable
     const Ints<W> traced = (lane_bits<W>() & traced_bits) != zero_u;
     const Floats<W> tnear = traced ? r.tnear : splat<W>(INFINITY);
     Floats<W> closest = traced ? r.tfar : splat<W>(-INFINITY);

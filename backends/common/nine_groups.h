@@ -85,7 +85,7 @@ struct NineWalk {
     /// the walks' first tests decide it (so a group that misses the flake, as the sky's and
     /// most of the floor's rays do, is answered before any walk is chosen or set up).
     static bool misses_flake(const Source& source, const FloatRayLanes<W>& r) {
-        const unsigned traced = r.traceable & ((r.n >= 32 ? 0u : 1u << r.n) - 1);
+        const unsigned traced = r.traceable;  // lanes from n on are never traceable
         const glm::vec3 c = source.root_center();
         const LaneProjection<W> p = project_lanes<W>(
             r.ox, r.oy, r.oz, r.dx, r.dy, r.dz, splat<W>(c.x), splat<W>(c.y), splat<W>(c.z));
