@@ -1,6 +1,7 @@
 #include "core/scene_renderer.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <vector>
@@ -77,7 +78,11 @@ struct CornerTracer {
         };
         std::vector<Term> light;
     };
-    std::vector<ToLight> to_light;
+    /// Per light, the rays leaving spheres ([0]) and those leaving the floor ([1]) as two
+    /// batches: a group of one kind holds rays that share more of their paths (most floor
+    /// groups miss the flake as a whole) than a group that mixes the two. A corner has one
+    /// hit per generation, so it is in one of the two and its lights still add in order.
+    std::vector<std::array<ToLight, 2>> to_light;
     SecondaryRays* capture = nullptr;  ///< where this tile's secondary rays go, if kept
     std::uint64_t hit_count = 0;       ///< hits of the generation being shaded
 
@@ -100,12 +105,13 @@ struct CornerTracer {
             backend->intersect(rays, hits);
             next_rays.clear(), next_paths.clear();
             to_light.resize(scene->lights.size());
-            for (ToLight& t : to_light) {
-                t.count = 0;
-                if (t.rays.size() < rays.size())
-                    t.rays.resize(rays.size()), t.corner.resize(rays.size()),
-                        t.light.resize(rays.size());
-            }
+            for (auto& kinds : to_light)
+                for (ToLight& t : kinds) {
+                    t.count = 0;
+                    if (t.rays.size() < rays.size())
+                        t.rays.resize(rays.size()), t.corner.resize(rays.size()),
+                            t.light.resize(rays.size());
+                }
             for (std::size_t k = 0; k < rays.size(); ++k)
                 shade(rays[k], hits[k], paths[k], depth, rule);
             counts.hits[d] += hit_count;
@@ -114,29 +120,30 @@ struct CornerTracer {
                 capture->reflected.insert(capture->reflected.end(), next_rays.begin(),
                                           next_rays.end());
             // Light by light, so a corner's lights add in their order.
-            for (const ToLight& t : to_light) {
-                const std::span<const Ray> shadow_rays(t.rays.data(), t.count);
-                counts.shadow[d] += t.count;
-                if (capture)
-                    capture->shadow.insert(capture->shadow.end(), shadow_rays.begin(),
-                                           shadow_rays.end());
-                blocked.resize(t.count);
-                backend->occluded(shadow_rays, blocked);
-                // The rays that got through, listed without a branch on each (which goes
-                // either way), then lit in their order.
-                reached.resize(t.count);
-                std::size_t n_reached = 0;
-                for (std::size_t m = 0; m < t.count; ++m)
-                    reached[n_reached] = m, n_reached += !blocked[m];
-                const double intensity = scene->light_intensity;
-                for (std::size_t i = 0; i < n_reached; ++i) {
-                    const std::size_t m = reached[i];
-                    if (floor_blocks(t.rays[m])) continue;
-                    const ToLight::Term& l = t.light[m];
-                    colours[t.corner[m]] +=
-                        l.weight * light_term(*l.surface, intensity, l.n_dot_l, l.r_dot_l);
+            for (const auto& kinds : to_light)
+                for (const ToLight& t : kinds) {
+                    const std::span<const Ray> shadow_rays(t.rays.data(), t.count);
+                    counts.shadow[d] += t.count;
+                    if (capture)
+                        capture->shadow.insert(capture->shadow.end(), shadow_rays.begin(),
+                                               shadow_rays.end());
+                    blocked.resize(t.count);
+                    backend->occluded(shadow_rays, blocked);
+                    // The rays that got through, listed without a branch on each (which goes
+                    // either way), then lit in their order.
+                    reached.resize(t.count);
+                    std::size_t n_reached = 0;
+                    for (std::size_t m = 0; m < t.count; ++m)
+                        reached[n_reached] = m, n_reached += !blocked[m];
+                    const double intensity = scene->light_intensity;
+                    for (std::size_t i = 0; i < n_reached; ++i) {
+                        const std::size_t m = reached[i];
+                        if (floor_blocks(t.rays[m])) continue;
+                        const ToLight::Term& l = t.light[m];
+                        colours[t.corner[m]] +=
+                            l.weight * light_term(*l.surface, intensity, l.n_dot_l, l.r_dot_l);
+                    }
                 }
-            }
             std::swap(rays, next_rays), std::swap(paths, next_paths);
         }
     }
@@ -172,7 +179,7 @@ struct CornerTracer {
             const double distance = std::sqrt(dot(to, to));
             const glm::dvec3 l = to * (1.0 / distance);
             const double n_dot_l = dot(n, l);
-            ToLight& t = to_light[li];
+            ToLight& t = to_light[li][on_floor];
             Ray& sr = t.rays[t.count];
             sr = from;
             sr.direction = l, sr.tfar = distance;
