@@ -4,6 +4,8 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <tbb/blocked_range2d.h>
@@ -33,6 +35,10 @@ struct PathRay {
     glm::dvec3 weight;   ///< the product of the ks of the mirrors it came off
 };
 
+/// The most lights a scene may have: a generation's per-light outputs are kept on the stack
+/// while it is shaded (CornerTracer::shade_generation()). The balls scene has three.
+constexpr std::size_t kMaxLights = 8;
+
 /// Traces the corners of one tile, generation by generation: each generation's rays in one
 /// batch, then the shadow rays of all its hits in one batch, then the reflections of its
 /// sphere hits as the next generation. Every corner's colour is summed in a fixed order (its
@@ -40,11 +46,19 @@ struct PathRay {
 struct CornerTracer {
     CornerTracer(const Backend& b, const Scene& s, const CornerCamera& c, int corner_columns,
                  glm::dvec3* corner_colours)
-        : backend(&b),
-          scene(&s),
-          camera(&c),
-          columns(corner_columns),
-          colours(corner_colours) {}
+        : backend(&b), scene(&s), camera(&c), columns(corner_columns), colours(corner_colours) {
+        if (s.lights.size() > kMaxLights)
+            throw std::logic_error("scene " + std::string(s.name) + " has more than " +
+                                   std::to_string(kMaxLights) + " lights");
+        // Every array holds a whole tile's rays: a generation never has more than the last.
+        constexpr std::size_t most = std::size_t{kTileSize} * kTileSize;
+        rays.resize(most), next_rays.resize(most), paths.resize(most), next_paths.resize(most);
+        hits.resize(most), blocked.resize(most), reached.resize(most);
+        to_light.resize(s.lights.size());
+        for (auto& kinds : to_light)
+            for (ToLight& t : kinds)
+                t.rays.resize(most), t.corner.resize(most), t.light.resize(most);
+    }
 
     const Backend* backend;
     const Scene* scene;
@@ -53,6 +67,7 @@ struct CornerTracer {
     glm::dvec3* colours;  ///< the corner grid
     RayCounts counts;
 
+    /// A generation's rays (the first n of `rays`), and what reaches the next one.
     std::vector<Ray> rays, next_rays;
     std::vector<PathRay> paths, next_paths;
     std::vector<Hit> hits;
@@ -62,10 +77,10 @@ struct CornerTracer {
     /// neighbouring points to one light share their paths (packet walks can take them),
     /// where a hit's three rays do not.
     struct ToLight {
-        /// Sized for one ray per hit and written at `count` whether or not the ray is kept,
-        /// so that the light loop has no branch on which lights a point faces: those
-        /// branches went either way and each misprediction threw away a square root and a
-        /// division in flight (docs/experiments.md).
+        /// Written at `count` whether or not the ray is kept, so that the light loop has no
+        /// branch on which lights a point faces: those branches went either way and each
+        /// misprediction threw away a square root and a division in flight
+        /// (docs/experiments.md).
         std::size_t count = 0;
         std::vector<Ray> rays;
         std::vector<std::size_t> corner;
@@ -84,115 +99,152 @@ struct CornerTracer {
     /// hit per generation, so it is in one of the two and its lights still add in order.
     std::vector<std::array<ToLight, 2>> to_light;
     SecondaryRays* capture = nullptr;  ///< where this tile's secondary rays go, if kept
-    std::uint64_t hit_count = 0;       ///< hits of the generation being shaded
 
     void trace(int row0, int row1, int col0, int col1) {
-        rays.clear(), paths.clear();
+        std::size_t n = 0;
         for (int bi = row0; bi < row1; bi += kBlock)
             for (int bj = col0; bj < col1; bj += kBlock)
                 for (int i = bi; i < std::min(row1, bi + kBlock); ++i)
-                    for (int j = bj; j < std::min(col1, bj + kBlock); ++j) {
+                    for (int j = bj; j < std::min(col1, bj + kBlock); ++j, ++n) {
                         const std::size_t corner = static_cast<std::size_t>(i) * columns + j;
                         colours[corner] = glm::dvec3(0.0);
-                        rays.push_back(camera->corner_ray(i, j));
-                        paths.push_back({corner, glm::dvec3(1.0)});
+                        rays[n] = camera->corner_ray(i, j);
+                        paths[n] = {corner, glm::dvec3(1.0)};
                     }
         const ShadowRule rule = backend->shadow_rule();
-        for (int depth = 1; !rays.empty(); ++depth) {
+        for (int depth = 1; n > 0; ++depth) {
             const auto d = static_cast<std::size_t>(depth);
-            counts.traced[d] += rays.size();
-            hits.resize(rays.size());
-            backend->intersect(rays, hits);
-            next_rays.clear(), next_paths.clear();
-            to_light.resize(scene->lights.size());
-            for (auto& kinds : to_light)
-                for (ToLight& t : kinds) {
-                    t.count = 0;
-                    if (t.rays.size() < rays.size())
-                        t.rays.resize(rays.size()), t.corner.resize(rays.size()),
-                            t.light.resize(rays.size());
-                }
-            for (std::size_t k = 0; k < rays.size(); ++k)
-                shade(rays[k], hits[k], paths[k], depth, rule);
-            counts.hits[d] += hit_count;
-            hit_count = 0;
+            counts.traced[d] += n;
+            backend->intersect({rays.data(), n}, {hits.data(), n});
+            const std::size_t reflected = shade_generation(n, depth, rule);
             if (capture)
                 capture->reflected.insert(capture->reflected.end(), next_rays.begin(),
-                                          next_rays.end());
-            // Light by light, so a corner's lights add in their order.
-            for (const auto& kinds : to_light)
-                for (const ToLight& t : kinds) {
-                    const std::span<const Ray> shadow_rays(t.rays.data(), t.count);
-                    counts.shadow[d] += t.count;
-                    if (capture)
-                        capture->shadow.insert(capture->shadow.end(), shadow_rays.begin(),
-                                               shadow_rays.end());
-                    blocked.resize(t.count);
-                    backend->occluded(shadow_rays, blocked);
-                    // The rays that got through, listed without a branch on each (which goes
-                    // either way), then lit in their order.
-                    reached.resize(t.count);
-                    std::size_t n_reached = 0;
-                    for (std::size_t m = 0; m < t.count; ++m)
-                        reached[n_reached] = m, n_reached += !blocked[m];
-                    const double intensity = scene->light_intensity;
-                    for (std::size_t i = 0; i < n_reached; ++i) {
-                        const std::size_t m = reached[i];
-                        if (floor_blocks(t.rays[m])) continue;
-                        const ToLight::Term& l = t.light[m];
-                        colours[t.corner[m]] +=
-                            l.weight * light_term(*l.surface, intensity, l.n_dot_l, l.r_dot_l);
-                    }
-                }
+                                          next_rays.begin() + std::ptrdiff_t(reflected));
+            light_generation(d);
             std::swap(rays, next_rays), std::swap(paths, next_paths);
+            n = reflected;
         }
     }
 
   private:
-    bool floor_blocks(const Ray& r) const {
-        return scene->floor && floor_t(r, *scene->floor) < kInfinity;
+    /// The ambient term of each of the generation's n hits, its shadow rays and, off a
+    /// mirror, its reflection (into next_rays; their number is returned). What the loop
+    /// reads of the scene and where it writes are copied into locals first: through the
+    /// members, any store of a ray (doubles and a 64-bit id) might have changed them, so
+    /// each was loaded again after each.
+    std::size_t shade_generation(std::size_t n, int depth, ShadowRule rule) {
+        struct Out {
+            Ray* rays;
+            std::size_t* corner;
+            ToLight::Term* light;
+            std::size_t count;
+        };
+        const std::size_t n_lights = scene->lights.size();
+        Out out[kMaxLights][2];
+        glm::dvec3 light[kMaxLights];
+        for (std::size_t li = 0; li < n_lights; ++li) {
+            light[li] = scene->lights[li];
+            for (std::size_t kind = 0; kind < 2; ++kind) {
+                ToLight& t = to_light[li][kind];
+                out[li][kind] = {t.rays.data(), t.corner.data(), t.light.data(), 0};
+            }
+        }
+        const bool has_floor = scene->floor != nullptr;
+        const Floor floor = has_floor ? *scene->floor : Floor{};
+        // Indexed by "on the floor": the values for the arithmetic, the scene's own surfaces
+        // for the light terms worked out later.
+        const Surface surface[2] = {scene->sphere_surface, floor.surface};
+        const Surface* const scene_surface[2] = {&scene->sphere_surface,
+                                                 has_floor ? &scene->floor->surface : nullptr};
+        const double intensity = scene->light_intensity;
+        const glm::dvec3 background = scene->background;
+        const bool deeper = depth < scene->max_depth;
+        const Ray* const in = rays.data();
+        const Hit* const hit_of = hits.data();
+        const PathRay* const path_of = paths.data();
+        Ray* const next = next_rays.data();
+        PathRay* const next_path = next_paths.data();
+        glm::dvec3* const colour = colours;
+        std::size_t n_next = 0;
+        std::uint64_t shaded = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+            const Ray& ray = in[k];
+            const Hit& hit = hit_of[k];
+            const PathRay& path = path_of[k];
+            const double t_floor = has_floor ? floor_t(ray, floor) : kInfinity;
+            const bool on_floor = t_floor < hit.t;
+            if (!on_floor && !hit.hit()) {
+                colour[path.corner] += path.weight * background;
+                continue;
+            }
+            ++shaded;
+            const Surface& s = surface[on_floor];
+            const double t = on_floor ? t_floor : hit.t;
+            const glm::dvec3 nrm = on_floor ? glm::dvec3(0, 0, 1) : hit.normal;
+            const glm::dvec3 p = ray.origin + ray.direction * t;
+            const glm::dvec3 r = reflect(ray.direction, nrm);
+            colour[path.corner] += path.weight * (s.colour * (s.kd * intensity));
+            // Shadow and reflection rays leave a sphere as the backend's rule says, the floor
+            // from its point.
+            const Ray from = on_floor ? Ray{p, nrm, 0.0, kInfinity, kNoSphere}
+                                      : leaving_ray(p, nrm, hit.sphere, rule);
+            for (std::size_t li = 0; li < n_lights; ++li) {
+                const glm::dvec3 to = light[li] - p;
+                const double distance = std::sqrt(dot(to, to));
+                const glm::dvec3 l = to * (1.0 / distance);
+                const double n_dot_l = dot(nrm, l);
+                Out& o = out[li][on_floor];
+                o.rays[o.count] = Ray{from.origin, l, from.tnear, distance, from.ignore_sphere};
+                o.corner[o.count] = path.corner;
+                o.light[o.count] = {path.weight, scene_surface[on_floor], n_dot_l, dot(r, l)};
+                o.count += n_dot_l > 0;
+            }
+            // Written whether or not the hit reflects, as the shadow rays are: a floor hit
+            // (which does not) and a sphere hit (which does) alternate along silhouettes.
+            next[n_next] = Ray{from.origin, r, from.tnear, from.tfar, from.ignore_sphere};
+            next_path[n_next] = {path.corner, path.weight * s.ks};
+            n_next += (s.ks > 0) & deeper;
+        }
+        for (std::size_t li = 0; li < n_lights; ++li)
+            for (std::size_t kind = 0; kind < 2; ++kind)
+                to_light[li][kind].count = out[li][kind].count;
+        counts.hits[static_cast<std::size_t>(depth)] += shaded;
+        return n_next;
     }
 
-    /// The ambient term of a hit, its shadow rays and, off a mirror, its reflection.
-    void shade(const Ray& ray, const Hit& hit, const PathRay& path, int depth,
-               ShadowRule rule) {
-        const double t_floor = scene->floor ? floor_t(ray, *scene->floor) : kInfinity;
-        const bool on_floor = t_floor < hit.t;
-        if (!on_floor && !hit.hit()) {
-            colours[path.corner] += path.weight * scene->background;
-            return;
-        }
-        ++hit_count;
-        const Surface& s = on_floor ? scene->floor->surface : scene->sphere_surface;
-        const double t = on_floor ? t_floor : hit.t;
-        const glm::dvec3 n = on_floor ? glm::dvec3(0, 0, 1) : hit.normal;
-        const glm::dvec3 p = ray.origin + ray.direction * t;
-        const glm::dvec3 r = reflect(ray.direction, n);
+    /// Each light's shadow rays of the generation (depth d) traced, light by light so that a
+    /// corner's lights add in their order, and the terms of those that reach it added.
+    void light_generation(std::size_t d) {
+        const bool has_floor = scene->floor != nullptr;
+        const Floor floor = has_floor ? *scene->floor : Floor{};
         const double intensity = scene->light_intensity;
-        colours[path.corner] += path.weight * (s.colour * (s.kd * intensity));
-        // Shadow and reflection rays leave a sphere as the backend's rule says, the floor from
-        // its point.
-        const Ray from = on_floor ? Ray{p, n, 0.0, kInfinity, kNoSphere}
-                                  : leaving_ray(p, n, hit.sphere, rule);
-        for (std::size_t li = 0; li < scene->lights.size(); ++li) {
-            const glm::dvec3 to = scene->lights[li] - p;
-            const double distance = std::sqrt(dot(to, to));
-            const glm::dvec3 l = to * (1.0 / distance);
-            const double n_dot_l = dot(n, l);
-            ToLight& t = to_light[li][on_floor];
-            Ray& sr = t.rays[t.count];
-            sr = from;
-            sr.direction = l, sr.tfar = distance;
-            t.corner[t.count] = path.corner;
-            t.light[t.count] = {path.weight, &s, n_dot_l, dot(r, l)};
-            t.count += n_dot_l > 0;
-        }
-        if (s.ks > 0 && depth < scene->max_depth) {
-            Ray reflected = from;
-            reflected.direction = r;
-            next_rays.push_back(reflected);
-            next_paths.push_back({path.corner, path.weight * s.ks});
-        }
+        glm::dvec3* const colour = colours;
+        for (const auto& kinds : to_light)
+            for (const ToLight& t : kinds) {
+                const std::span<const Ray> shadow_rays(t.rays.data(), t.count);
+                counts.shadow[d] += t.count;
+                if (capture)
+                    capture->shadow.insert(capture->shadow.end(), shadow_rays.begin(),
+                                           shadow_rays.end());
+                backend->occluded(shadow_rays, {blocked.data(), t.count});
+                // The rays that got through, listed without a branch on each (which goes
+                // either way), then lit in their order.
+                const std::uint8_t* const is_blocked = blocked.data();
+                std::size_t* const reach = reached.data();
+                std::size_t n_reached = 0;
+                for (std::size_t m = 0; m < t.count; ++m)
+                    reach[n_reached] = m, n_reached += !is_blocked[m];
+                const Ray* const ray = t.rays.data();
+                const std::size_t* const corner = t.corner.data();
+                const ToLight::Term* const term = t.light.data();
+                for (std::size_t i = 0; i < n_reached; ++i) {
+                    const std::size_t m = reach[i];
+                    if (has_floor && floor_t(ray[m], floor) < kInfinity) continue;
+                    const ToLight::Term& l = term[m];
+                    colour[corner[m]] +=
+                        l.weight * light_term(*l.surface, intensity, l.n_dot_l, l.r_dot_l);
+                }
+            }
     }
 
     /// A ray leaving sphere `sphere` at p: the 2005 rule starts it 1e-12 out along the
