@@ -92,7 +92,8 @@ template <int W, typename Centres, typename OnSphere, typename OnBound>
         unsigned candidates =
             cmp_bits<Cmp::kGe, W>(radius - proj[c].miss_sq, splat<W>(0.0f)) & valid;
         if (!candidates) continue;
-        const Floats<W> t = sphere_t_lanes<W>(proj[c], radius, tnear);
+        const Floats<W> t =
+            sphere_t_lanes<W>(proj[c], offset_sq_lanes<W>(ox, oy, oz, x, y, z), radius, tnear);
         candidates &=
             cmp_bits<Cmp::kGt, W>(t, tnear) & cmp_bits<Cmp::kLe, W>(t, splat<W>(closest));
         for (; candidates; candidates &= candidates - 1) {

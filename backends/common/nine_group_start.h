@@ -61,7 +61,9 @@ void start_group(GroupStart<W, Source>& g, const FloatRayLanes<W>& r,
         unsigned candidates =
             cmp_bits<Cmp::kGe, W>(radius_sq - p.miss_sq, splat<W>(0.0f)) & lanes;
         if (!candidates) return;
-        const Floats<W> t = sphere_t_lanes<W>(p, radius_sq, tnear);
+        const Floats<W> f_sq =
+            offset_sq_lanes<W>(r.ox, r.oy, r.oz, splat<W>(c.x), splat<W>(c.y), splat<W>(c.z));
+        const Floats<W> t = sphere_t_lanes<W>(p, f_sq, radius_sq, tnear);
         candidates &= cmp_bits<Cmp::kGt, W>(t, tnear) & cmp_bits<Cmp::kLe, W>(t, closest);
         for (; candidates; candidates &= candidates - 1) {
             const int l = __builtin_ctz(candidates);

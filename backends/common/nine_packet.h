@@ -60,7 +60,9 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
     const Floats<W> root_r_sq = splat<W>(source.depth(0).radius_sq);
     if (const unsigned within =
             cmp_bits<Cmp::kGe, W>(root_r_sq - root.miss_sq, splat<W>(0.0f)) & live) {
-        const Floats<W> t = sphere_t_lanes<W>(root, root_r_sq, tnear);
+        const Floats<W> f_sq = offset_sq_lanes<W>(ox, oy, oz, splat<W>(centre.x),
+                                                  splat<W>(centre.y), splat<W>(centre.z));
+        const Floats<W> t = sphere_t_lanes<W>(root, f_sq, root_r_sq, tnear);
         if (hits.template offer<AnyHit>(within, t, tnear, Id(0), centre, 0, closest, live))
             return;
     }
@@ -137,10 +139,12 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
         }
         for (; met; met &= met - 1) {
             const int j = __builtin_ctz(met);
-            const Floats<W> t = sphere_t_lanes<W>(proj[j], radius_sq, tnear);
+            const glm::vec3 c = family.centre(j);
+            const Floats<W> f_sq =
+                offset_sq_lanes<W>(ox, oy, oz, splat<W>(c.x), splat<W>(c.y), splat<W>(c.z));
+            const Floats<W> t = sphere_t_lanes<W>(proj[j], f_sq, radius_sq, tnear);
             const Id id = family.first_id + Id(j) * child.id_step;
-            if (hits.template offer<AnyHit>(within[j], t, tnear, id, family.centre(j), depth,
-                                            closest, live))
+            if (hits.template offer<AnyHit>(within[j], t, tnear, id, c, depth, closest, live))
                 return;
         }
         if (!inner) continue;

@@ -7,12 +7,13 @@
 
 namespace sphereflake::SPHEREFLAKE_ISA_NS {
 
-/// project_center() for W lanes: f = o - c, b = -f.d, |f + b d|^2, and f.f for the roots.
+/// project_center() for W lanes: f = o - c, b = -f.d and |f + b d|^2. The roots' f.f is
+/// offset_sq_lanes(), worked out only where a sphere is met: kept beside these for every
+/// child tested, it was five operations in 24 of a projection, for the few that meet one.
 template <int W>
 struct LaneProjection {
     Floats<W> along;    ///< b
     Floats<W> miss_sq;  ///< |f + b d|^2
-    Floats<W> f_sq;     ///< dot3(f, f), as sphere_hit() computes it
 };
 
 template <int W>
@@ -22,18 +23,26 @@ inline LaneProjection<W> project_lanes(Floats<W> ox, Floats<W> oy, Floats<W> oz,
     const Floats<W> fx = ox - cx, fy = oy - cy, fz = oz - cz;
     const Floats<W> b = -(fx * dx + fy * dy + fz * dz);
     const Floats<W> lx = fx + b * dx, ly = fy + b * dy, lz = fz + b * dz;
-    return {b, lx * lx + ly * ly + lz * lz, fx * fx + fy * fy + fz * fz};
+    return {b, lx * lx + ly * ly + lz * lz};
+}
+
+/// dot3(f, f) for f = o - c, as sphere_hit() computes it (the same f as project_lanes()).
+template <int W>
+inline Floats<W> offset_sq_lanes(Floats<W> ox, Floats<W> oy, Floats<W> oz, Floats<W> cx,
+                                 Floats<W> cy, Floats<W> cz) {
+    const Floats<W> fx = ox - cx, fy = oy - cy, fz = oz - cz;
+    return fx * fx + fy * fy + fz * fz;
 }
 
 /// sphere_hit() without its final range check: the first-crossing candidate t of every lane
 /// (meaningful where `radius_sq - miss_sq >= 0`, which the caller masks). The caller applies
 /// t > tnear and its own t < closest (with ties to the lowest id).
 template <int W>
-inline Floats<W> sphere_t_lanes(const LaneProjection<W>& p, Floats<W> radius_sq,
+inline Floats<W> sphere_t_lanes(const LaneProjection<W>& p, Floats<W> f_sq, Floats<W> radius_sq,
                                 Floats<W> tnear) {
     const Floats<W> disc = radius_sq - p.miss_sq;
     const Floats<W> q = p.along + copysign_lanes<W>(sqrt_lanes<W>(disc), p.along);
-    const Floats<W> c = p.f_sq - radius_sq;
+    const Floats<W> c = f_sq - radius_sq;
     const Floats<W> t0 = c / q, t1 = q;
     const Ints<W> swap = t0 > t1;
     const Floats<W> lo = swap ? t1 : t0, hi = swap ? t0 : t1;
