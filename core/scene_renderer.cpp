@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <bit>
 #include <chrono>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -52,8 +54,10 @@ struct CornerTracer {
                                    std::to_string(kMaxLights) + " lights");
         // Every array holds a whole tile's rays: a generation never has more than the last.
         constexpr std::size_t most = std::size_t{kTileSize} * kTileSize;
+        static_assert(most <= 65536, "sort_by_sphere() keeps a hit's index in 16 bits");
         rays.resize(most), next_rays.resize(most), paths.resize(most), next_paths.resize(most);
         hits.resize(most), blocked.resize(most), reached.resize(most);
+        sort_key.resize(most), sort_scratch.resize(most), order.resize(most);
         to_light.resize(s.lights.size());
         for (auto& kinds : to_light)
             for (ToLight& t : kinds)
@@ -73,6 +77,9 @@ struct CornerTracer {
     std::vector<Hit> hits;
     std::vector<std::uint8_t> blocked;
     std::vector<std::size_t> reached;  ///< the shadow rays of a batch that reach their light
+    /// A later generation's hits in the order of their spheres, and the sort's keys and
+    /// first pass (sort_by_sphere()).
+    std::vector<std::uint16_t> order, sort_key, sort_scratch;
     /// A generation's shadow rays toward one light, traced as one batch per light: rays from
     /// neighbouring points to one light share their paths (packet walks can take them),
     /// where a hit's three rays do not.
@@ -167,7 +174,9 @@ struct CornerTracer {
         glm::dvec3* const colour = colours;
         std::size_t n_next = 0;
         std::uint64_t shaded = 0;
-        for (std::size_t k = 0; k < n; ++k) {
+        const std::uint16_t* const sorted = depth > 1 ? sort_by_sphere(n) : nullptr;
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::size_t k = sorted ? sorted[i] : i;
             const Ray& ray = in[k];
             const Hit& hit = hit_of[k];
             const PathRay& path = path_of[k];
@@ -210,6 +219,42 @@ struct CornerTracer {
                 to_light[li][kind].count = out[li][kind].count;
         counts.hits[static_cast<std::size_t>(depth)] += shaded;
         return n_next;
+    }
+
+    /// The first n hits' indices in the order of the spheres they lie on (misses last).
+    /// Shaded in that order, a later generation's shadow rays go to the backend sphere by
+    /// sphere: rays from one sphere to one light share their paths, where the hits of
+    /// reflections, in the order of the corners they came from, lie all over the flake and a
+    /// group's rays part ways (docs/experiments.md). The eye rays' hits stay in corner order,
+    /// which is as coherent. A corner has one hit per generation, so the order in which its
+    /// colour adds up is unchanged.
+    ///
+    /// A radix sort of two 8-bit passes on the ids' top 16 bits (of the generation's largest
+    /// id): pre-order ids number a subtree's spheres together, so spheres that share a key
+    /// are neighbours. std::sort of the full keys cost 6% of a level-5 render.
+    const std::uint16_t* sort_by_sphere(std::size_t n) {
+        const Hit* const hit_of = hits.data();
+        SphereId largest = 0;
+        for (std::size_t k = 0; k < n; ++k)
+            if (hit_of[k].hit()) largest = std::max(largest, hit_of[k].sphere);
+        const int width = std::bit_width(largest);
+        const int shift = width > 16 ? width - 16 : 0;
+        std::uint16_t* const key = sort_key.data();
+        std::uint32_t low[256] = {}, high[256] = {};
+        for (std::size_t k = 0; k < n; ++k) {
+            key[k] = hit_of[k].hit() ? std::uint16_t(hit_of[k].sphere >> shift) : 0xffff;
+            ++low[key[k] & 0xff], ++high[key[k] >> 8];
+        }
+        std::exclusive_scan(low, low + 256, low, 0u);
+        std::exclusive_scan(high, high + 256, high, 0u);
+        std::uint16_t* const by_low = sort_scratch.data();
+        for (std::size_t k = 0; k < n; ++k) by_low[low[key[k] & 0xff]++] = std::uint16_t(k);
+        std::uint16_t* const sorted = order.data();
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint16_t k = by_low[i];
+            sorted[high[key[k] >> 8]++] = k;
+        }
+        return sorted;
     }
 
     /// Each light's shadow rays of the generation (depth d) traced, light by light so that a
