@@ -123,7 +123,7 @@ struct CornerTracer {
             const auto d = static_cast<std::size_t>(depth);
             counts.traced[d] += n;
             backend->intersect({rays.data(), n}, {hits.data(), n});
-            const std::size_t reflected = shade_generation(n, depth, rule);
+            const std::size_t reflected = shade(n, depth, rule);
             if (capture)
                 capture->reflected.insert(capture->reflected.end(), next_rays.begin(),
                                           next_rays.begin() + std::ptrdiff_t(reflected));
@@ -134,11 +134,22 @@ struct CornerTracer {
     }
 
   private:
+    /// shade_generation() with its light loop unrolled for the balls scene's three lights:
+    /// measured in one process, every backend's level-5 render 6% faster (docs/experiments.md;
+    /// the VM shows no hardware counters to say which stall it removes). Any other number of
+    /// lights takes the general loop (tests/balls_scene_test.cpp checks they agree).
+    std::size_t shade(std::size_t n, int depth, ShadowRule rule) {
+        return scene->lights.size() == 3 ? shade_generation<3>(n, depth, rule)
+                                         : shade_generation<0>(n, depth, rule);
+    }
+
     /// The ambient term of each of the generation's n hits, its shadow rays and, off a
     /// mirror, its reflection (into next_rays; their number is returned). What the loop
     /// reads of the scene and where it writes are copied into locals first: through the
     /// members, any store of a ray (doubles and a 64-bit id) might have changed them, so
     /// each was loaded again after each.
+    /// kLights: the scene's number of lights, or 0 to read it from the scene.
+    template <std::size_t kLights>
     std::size_t shade_generation(std::size_t n, int depth, ShadowRule rule) {
         struct Out {
             Ray* rays;
@@ -146,7 +157,7 @@ struct CornerTracer {
             ToLight::Term* light;
             std::size_t count;
         };
-        const std::size_t n_lights = scene->lights.size();
+        const std::size_t n_lights = kLights ? kLights : scene->lights.size();
         Out out[kMaxLights][2];
         glm::dvec3 light[kMaxLights];
         for (std::size_t li = 0; li < n_lights; ++li) {

@@ -75,6 +75,31 @@ TEST(BallsScene, OneAndTwoThreadsGiveIdenticalPictures) {
     expect_same_picture(one, two, "two threads");
 }
 
+// The renderer unrolls its light loop for the balls scene's three lights and takes a general
+// loop for any other number (core/scene_renderer.cpp). A fourth light at the root's centre,
+// inside the root sphere, is hidden from every point (each shadow ray toward it meets the
+// root first, or leaves the root's own surface facing away), so through the general loop the
+// picture must be the unrolled loop's to the bit; and a visible fourth light must count.
+TEST(BallsScene, TheGeneralLightLoopGivesTheUnrolledOnesPicture) {
+    const View view{96, 80, 1};
+    for (int level : {3, 4}) {
+        const auto backend = test::build_backend("flake-wide", level, Placement::kSpd);
+        const Image three = render_scene(*backend, scene_balls(), view).image;
+        for (const glm::dvec3 fourth : {glm::dvec3(0.0), glm::dvec3(-3.0, 2.0, 4.0)}) {
+            const std::vector<glm::dvec3> lights = {scene_balls().lights[0],
+                                                    scene_balls().lights[1],
+                                                    scene_balls().lights[2], fourth};
+            Scene scene = scene_balls();
+            scene.lights = lights;
+            const Image four = render_scene(*backend, scene, view).image;
+            if (fourth == glm::dvec3(0.0))
+                expect_same_picture(three, four, "level " + std::to_string(level));
+            else
+                EXPECT_NE(three.mean, four.mean) << "level " << level;
+        }
+    }
+}
+
 // SPD-BALLS.md's table for SF 4 (level 5) at 512 x 512, and its "within about 10%".
 TEST(BallsScene, CountsRaysAsSpdsTableDoes) {
     const RenderResult r = render_balls("flake-wide", 5, View{512, 512, 1});
