@@ -30,6 +30,9 @@ constexpr int kTileSize = 32;
 /// row order (BM_Render, balls, levels 5 and 7): every backend 1-8% faster, the project's
 /// layouts the most (docs/experiments.md). The order of a corner's own sums is unchanged.
 constexpr int kBlock = 4;
+/// A tile's corners: the most rays of any of its generations.
+constexpr std::size_t kTileCorners = std::size_t{kTileSize} * kTileSize;
+static_assert(kTileCorners <= 65536, "sort_by_sphere() keeps a hit's index in 16 bits");
 
 /// A ray still on its way, and what its answer is worth to the corner it started from.
 struct PathRay {
@@ -53,11 +56,9 @@ struct CornerTracer {
             throw std::logic_error("scene " + std::string(s.name) + " has more than " +
                                    std::to_string(kMaxLights) + " lights");
         // Every array holds a whole tile's rays: a generation never has more than the last.
-        constexpr std::size_t most = std::size_t{kTileSize} * kTileSize;
-        static_assert(most <= 65536, "sort_by_sphere() keeps a hit's index in 16 bits");
+        constexpr std::size_t most = kTileCorners;
         rays.resize(most), next_rays.resize(most), paths.resize(most), next_paths.resize(most);
-        hits.resize(most), blocked.resize(most), reached.resize(most);
-        sort_key.resize(most), sort_scratch.resize(most), order.resize(most);
+        hits.resize(most), blocked.resize(most), reached.resize(most), order.resize(most);
         to_light.resize(s.lights.size());
         for (auto& kinds : to_light)
             for (ToLight& t : kinds)
@@ -77,9 +78,8 @@ struct CornerTracer {
     std::vector<Hit> hits;
     std::vector<std::uint8_t> blocked;
     std::vector<std::size_t> reached;  ///< the shadow rays of a batch that reach their light
-    /// A later generation's hits in the order of their spheres, and the sort's keys and
-    /// first pass (sort_by_sphere()).
-    std::vector<std::uint16_t> order, sort_key, sort_scratch;
+    /// A later generation's hits in the order of their spheres (sort_by_sphere()).
+    std::vector<std::uint16_t> order;
     /// A generation's shadow rays toward one light, traced as one batch per light: rays from
     /// neighbouring points to one light share their paths (packet walks can take them),
     /// where a hit's three rays do not.
@@ -250,7 +250,7 @@ struct CornerTracer {
             if (hit_of[k].hit()) largest = std::max(largest, hit_of[k].sphere);
         const int width = std::bit_width(largest);
         const int shift = width > 16 ? width - 16 : 0;
-        std::uint16_t* const key = sort_key.data();
+        std::uint16_t key[kTileCorners];
         std::uint32_t low[256] = {}, high[256] = {};
         for (std::size_t k = 0; k < n; ++k) {
             key[k] = hit_of[k].hit() ? std::uint16_t(hit_of[k].sphere >> shift) : 0xffff;
@@ -258,7 +258,7 @@ struct CornerTracer {
         }
         std::exclusive_scan(low, low + 256, low, 0u);
         std::exclusive_scan(high, high + 256, high, 0u);
-        std::uint16_t* const by_low = sort_scratch.data();
+        std::uint16_t by_low[kTileCorners];
         for (std::size_t k = 0; k < n; ++k) by_low[low[key[k] & 0xff]++] = std::uint16_t(k);
         std::uint16_t* const sorted = order.data();
         for (std::size_t i = 0; i < n; ++i) {
