@@ -84,19 +84,18 @@ TEST(BallsScene, TheGeneralLightLoopGivesTheUnrolledOnesPicture) {
     const View view{96, 80, 1};
     for (int level : {3, 4}) {
         const auto backend = test::build_backend("flake-wide", level, Placement::kSpd);
-        const Image three = render_scene(*backend, scene_balls(), view).image;
-        for (const glm::dvec3 fourth : {glm::dvec3(0.0), glm::dvec3(-3.0, 2.0, 4.0)}) {
+        const auto with_fourth_light = [&](const glm::dvec3& fourth) {
             const std::vector<glm::dvec3> lights = {scene_balls().lights[0],
                                                     scene_balls().lights[1],
                                                     scene_balls().lights[2], fourth};
             Scene scene = scene_balls();
             scene.lights = lights;
-            const Image four = render_scene(*backend, scene, view).image;
-            if (fourth == glm::dvec3(0.0))
-                expect_same_picture(three, four, "level " + std::to_string(level));
-            else
-                EXPECT_NE(three.mean, four.mean) << "level " << level;
-        }
+            return render_scene(*backend, scene, view).image;
+        };
+        const Image three = render_scene(*backend, scene_balls(), view).image;
+        expect_same_picture(three, with_fourth_light(glm::dvec3(0.0)),
+                            "level " + std::to_string(level));
+        EXPECT_NE(three.mean, with_fourth_light({-3.0, 2.0, 4.0}).mean) << "level " << level;
     }
 }
 
