@@ -93,9 +93,11 @@ struct CornerTracer {
         std::vector<std::size_t> corner;
         /// What each ray adds when not blocked, worked out only then: the highlight's pow
         /// is the renderer's costliest call, and a blocked ray needs none of it.
+        /// The floor's test is made here, where the ray is made: made where the term is
+        /// added, it read each ray back from memory (docs/experiments.md, 2026-12-22).
         struct Term {
             glm::dvec3 weight;
-            const Surface* surface;
+            const Surface* surface;  ///< null where the floor blocks the ray
             double n_dot_l, r_dot_l;
         };
         std::vector<Term> light;
@@ -214,9 +216,15 @@ struct CornerTracer {
                 const glm::dvec3 l = to * (1.0 / distance);
                 const double n_dot_l = dot(nrm, l);
                 Out& o = out[li][on_floor];
-                o.rays[o.count] = Ray{from.origin, l, from.tnear, distance, from.ignore_sphere};
+                const Ray shadow{from.origin, l, from.tnear, distance, from.ignore_sphere};
+                o.rays[o.count] = shadow;
                 o.corner[o.count] = path.corner;
-                o.light[o.count] = {path.weight, scene_surface[on_floor], n_dot_l, dot(r, l)};
+                // The floor is the renderer's to trace: a ray it stops still goes to the
+                // backend (SPD counts every shadow ray) but adds nothing.
+                const bool floor_blocks = has_floor && floor_t(shadow, floor) < kInfinity;
+                o.light[o.count] = {path.weight,
+                                    floor_blocks ? nullptr : scene_surface[on_floor], n_dot_l,
+                                    dot(r, l)};
                 o.count += n_dot_l > 0;
             }
             // Written whether or not the hit reflects, as the shadow rays are: a floor hit
@@ -271,8 +279,6 @@ struct CornerTracer {
     /// Each light's shadow rays of the generation (depth d) traced, light by light so that a
     /// corner's lights add in their order, and the terms of those that reach it added.
     void light_generation(std::size_t d) {
-        const bool has_floor = scene->floor != nullptr;
-        const Floor floor = has_floor ? *scene->floor : Floor{};
         const double intensity = scene->light_intensity;
         glm::dvec3* const colour = colours;
         for (const auto& kinds : to_light)
@@ -290,13 +296,12 @@ struct CornerTracer {
                 std::size_t n_reached = 0;
                 for (std::size_t m = 0; m < t.count; ++m)
                     reach[n_reached] = m, n_reached += !is_blocked[m];
-                const Ray* const ray = t.rays.data();
                 const std::size_t* const corner = t.corner.data();
                 const ToLight::Term* const term = t.light.data();
                 for (std::size_t i = 0; i < n_reached; ++i) {
                     const std::size_t m = reach[i];
-                    if (has_floor && floor_t(ray[m], floor) < kInfinity) continue;
                     const ToLight::Term& l = term[m];
+                    if (!l.surface) continue;  // the floor stands in the way
                     colour[corner[m]] +=
                         l.weight * light_term(*l.surface, intensity, l.n_dot_l, l.r_dot_l);
                 }
