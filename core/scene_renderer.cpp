@@ -37,7 +37,9 @@ static_assert(kTileCorners <= 65536, "sort_by_sphere() keeps a hit's index in 16
 /// A ray still on its way, and what its answer is worth to the corner it started from.
 struct PathRay {
     std::size_t corner;  ///< index into the corner grid
-    glm::dvec3 weight;   ///< the product of the ks of the mirrors it came off
+    /// The product of the ks of the mirrors it came off: one number, as ks is (a colour
+    /// scaled by it has the bits of one scaled by a vector of it).
+    double weight;
 };
 
 /// The most lights a scene may have: a generation's per-light outputs are kept on the stack
@@ -62,7 +64,7 @@ struct CornerTracer {
         to_light.resize(s.lights.size());
         for (auto& kinds : to_light)
             for (ToLight& t : kinds)
-                t.rays.resize(most), t.corner.resize(most), t.light.resize(most);
+                t.rays.resize(most), t.floor_blocks.resize(most), t.light.resize(most);
     }
 
     const Backend* backend;
@@ -90,15 +92,18 @@ struct CornerTracer {
         /// (docs/experiments.md).
         std::size_t count = 0;
         std::vector<Ray> rays;
-        std::vector<std::size_t> corner;
-        /// What each ray adds when not blocked, worked out only then: the highlight's pow
-        /// is the renderer's costliest call, and a blocked ray needs none of it.
-        /// The floor's test is made here, where the ray is made: made where the term is
-        /// added, it read each ray back from memory (docs/experiments.md, 2026-12-22).
+        /// 1 where the floor stands between the point and the light. The floor is the
+        /// renderer's to trace: such a ray still goes to the backend (SPD counts every shadow
+        /// ray) but adds nothing. Tested where the ray is made: tested after the backend's
+        /// answer, each ray was read back from memory (docs/experiments.md, 2026-12-22).
+        std::vector<std::uint8_t> floor_blocks;
+        /// What each ray adds to its corner when not blocked, worked out only then: the
+        /// highlight's pow is the renderer's costliest call, and a blocked ray needs none of
+        /// it. The surface is the batch's (spheres' or floor's). 32 bytes: a generation's
+        /// rays and terms for three lights then fit a 512 KiB L2 better (docs/experiments.md).
         struct Term {
-            glm::dvec3 weight;
-            const Surface* surface;  ///< null where the floor blocks the ray
-            double n_dot_l, r_dot_l;
+            double weight, n_dot_l, r_dot_l;
+            std::size_t corner;
         };
         std::vector<Term> light;
     };
@@ -118,7 +123,7 @@ struct CornerTracer {
                         const std::size_t corner = static_cast<std::size_t>(i) * columns + j;
                         colours[corner] = glm::dvec3(0.0);
                         rays[n] = camera->corner_ray(i, j);
-                        paths[n] = {corner, glm::dvec3(1.0)};
+                        paths[n] = {corner, 1.0};
                     }
         const ShadowRule rule = backend->shadow_rule();
         for (int depth = 1; n > 0; ++depth) {
@@ -155,7 +160,7 @@ struct CornerTracer {
     std::size_t shade_generation(std::size_t n, int depth, ShadowRule rule) {
         struct Out {
             Ray* rays;
-            std::size_t* corner;
+            std::uint8_t* floor_blocks;
             ToLight::Term* light;
             std::size_t count;
         };
@@ -166,16 +171,12 @@ struct CornerTracer {
             light[li] = scene->lights[li];
             for (std::size_t kind = 0; kind < 2; ++kind) {
                 ToLight& t = to_light[li][kind];
-                out[li][kind] = {t.rays.data(), t.corner.data(), t.light.data(), 0};
+                out[li][kind] = {t.rays.data(), t.floor_blocks.data(), t.light.data(), 0};
             }
         }
         const bool has_floor = scene->floor != nullptr;
         const Floor floor = has_floor ? *scene->floor : Floor{};
-        // Indexed by "on the floor": the values for the arithmetic, the scene's own surfaces
-        // for the light terms worked out later.
-        const Surface surface[2] = {scene->sphere_surface, floor.surface};
-        const Surface* const scene_surface[2] = {&scene->sphere_surface,
-                                                 has_floor ? &scene->floor->surface : nullptr};
+        const Surface surface[2] = {scene->sphere_surface, floor.surface};  // by "on the floor"
         const double intensity = scene->light_intensity;
         const glm::dvec3 background = scene->background;
         const bool deeper = depth < scene->max_depth;
@@ -218,13 +219,8 @@ struct CornerTracer {
                 Out& o = out[li][on_floor];
                 const Ray shadow{from.origin, l, from.tnear, distance, from.ignore_sphere};
                 o.rays[o.count] = shadow;
-                o.corner[o.count] = path.corner;
-                // The floor is the renderer's to trace: a ray it stops still goes to the
-                // backend (SPD counts every shadow ray) but adds nothing.
-                const bool floor_blocks = has_floor && floor_t(shadow, floor) < kInfinity;
-                o.light[o.count] = {path.weight,
-                                    floor_blocks ? nullptr : scene_surface[on_floor], n_dot_l,
-                                    dot(r, l)};
+                o.floor_blocks[o.count] = has_floor && floor_t(shadow, floor) < kInfinity;
+                o.light[o.count] = {path.weight, n_dot_l, dot(r, l), path.corner};
                 o.count += n_dot_l > 0;
             }
             // Written whether or not the hit reflects, as the shadow rays are: a floor hit
@@ -282,28 +278,30 @@ struct CornerTracer {
         const double intensity = scene->light_intensity;
         glm::dvec3* const colour = colours;
         for (const auto& kinds : to_light)
-            for (const ToLight& t : kinds) {
+            for (std::size_t kind = 0; kind < 2; ++kind) {
+                const ToLight& t = kinds[kind];
+                if (t.count == 0) continue;  // among them the floor's, in a scene without one
+                const Surface& surface =
+                    kind == 0 ? scene->sphere_surface : scene->floor->surface;
                 const std::span<const Ray> shadow_rays(t.rays.data(), t.count);
                 counts.shadow[d] += t.count;
                 if (capture)
                     capture->shadow.insert(capture->shadow.end(), shadow_rays.begin(),
                                            shadow_rays.end());
                 backend->occluded(shadow_rays, {blocked.data(), t.count});
-                // The rays that got through, listed without a branch on each (which goes
-                // either way), then lit in their order.
+                // The rays that got through (past the spheres and the floor), listed without a
+                // branch on each (which goes either way), then lit in their order.
                 const std::uint8_t* const is_blocked = blocked.data();
                 std::size_t* const reach = reached.data();
                 std::size_t n_reached = 0;
+                const std::uint8_t* const floor_blocks = t.floor_blocks.data();
                 for (std::size_t m = 0; m < t.count; ++m)
-                    reach[n_reached] = m, n_reached += !is_blocked[m];
-                const std::size_t* const corner = t.corner.data();
+                    reach[n_reached] = m, n_reached += !(is_blocked[m] | floor_blocks[m]);
                 const ToLight::Term* const term = t.light.data();
                 for (std::size_t i = 0; i < n_reached; ++i) {
-                    const std::size_t m = reach[i];
-                    const ToLight::Term& l = term[m];
-                    if (!l.surface) continue;  // the floor stands in the way
-                    colour[corner[m]] +=
-                        l.weight * light_term(*l.surface, intensity, l.n_dot_l, l.r_dot_l);
+                    const ToLight::Term& l = term[reach[i]];
+                    colour[l.corner] +=
+                        l.weight * light_term(surface, intensity, l.n_dot_l, l.r_dot_l);
                 }
             }
     }
