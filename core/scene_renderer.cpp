@@ -99,8 +99,8 @@ struct CornerTracer {
         std::vector<std::uint8_t> floor_blocks;
         /// What each ray adds to its corner when not blocked, worked out only then: the
         /// highlight's pow is the renderer's costliest call, and a blocked ray needs none of
-        /// it. The surface is the batch's (spheres' or floor's). 32 bytes: a generation's
-        /// rays and terms for three lights then fit a 512 KiB L2 better (docs/experiments.md).
+        /// it. The surface is the batch's (spheres' or floor's). 32 bytes, where a vector
+        /// weight and a surface pointer made 48: renders 1-2% faster (docs/experiments.md).
         struct Term {
             double weight, n_dot_l, r_dot_l;
             std::size_t corner;
