@@ -100,7 +100,8 @@ struct CornerTracer {
         /// What each ray adds to its corner when not blocked, worked out only then: the
         /// highlight's pow is the renderer's costliest call, and a blocked ray needs none of
         /// it. The surface is the batch's (spheres' or floor's). 32 bytes, where a vector
-        /// weight and a surface pointer made 48: renders 1-2% faster (docs/experiments.md).
+        /// weight and a surface pointer made 48 (no slower, within the noise of a faster:
+        /// docs/experiments.md, 2026-12-22).
         struct Term {
             double weight, n_dot_l, r_dot_l;
             std::size_t corner;
