@@ -150,10 +150,16 @@ inline FloatRayLanes<W> to_float_rays(const RayLanes<W>& r, const UInts<W>& igno
         const Doubles along = -dot(o, d);
         const DoubleVec3 closest{o.x + d.x * along, o.y + d.y * along, o.z + d.z * along};
         const Doubles disc = outside_sq - dot(closest, closest);
-        const Doubles entry = along - sqrt_doubles(disc);
         const Longs rebase = live & (dot(o, o) > outside_sq) & (along > zero) & (disc > zero);
-        // std::max(0.0, entry) is (0.0 < entry) ? entry : 0.0.
-        const Doubles shift = rebase ? ((zero < entry) ? entry : zero) : zero;
+        // The square root only where some lane is rebased, as the scalar form takes it: rays
+        // that start inside the ball (every shadow and reflection ray off a sphere) need
+        // none, and its latency held up the whole conversion (docs/experiments.md,
+        // 2026-12-22, session 22). std::max(0.0, entry) is (0.0 < entry) ? entry : 0.0.
+        Doubles shift = zero;
+        if (double_mask_bits(rebase)) {
+            const Doubles entry = along - sqrt_doubles(disc);
+            shift = rebase ? ((zero < entry) ? entry : zero) : zero;
+        }
         put_chunk(out.t_base, c, shift);
         const auto to_float = [&](Doubles v) {
             return __builtin_convertvector(live ? v : zero, HalfFloats);
