@@ -212,16 +212,23 @@ struct CornerTracer {
             // from its point.
             const Ray from = on_floor ? Ray{p, nrm, 0.0, kInfinity, kNoSphere}
                                       : leaving_ray(p, nrm, hit.sphere, rule);
+            // Every light's square root and division first, then the stores: light by
+            // light, retirement waited on each square root behind the stores before it.
+            double distance[kMaxLights];
+            glm::dvec3 l[kMaxLights];
             for (std::size_t li = 0; li < n_lights; ++li) {
                 const glm::dvec3 to = light[li] - p;
-                const double distance = std::sqrt(dot(to, to));
-                const glm::dvec3 l = to * (1.0 / distance);
-                const double n_dot_l = dot(nrm, l);
+                distance[li] = std::sqrt(dot(to, to));
+                l[li] = to * (1.0 / distance[li]);
+            }
+            for (std::size_t li = 0; li < n_lights; ++li) {
+                const double n_dot_l = dot(nrm, l[li]);
                 Out& o = out[li][on_floor];
-                const Ray shadow{from.origin, l, from.tnear, distance, from.ignore_sphere};
+                const Ray shadow{from.origin, l[li], from.tnear, distance[li],
+                                 from.ignore_sphere};
                 o.rays[o.count] = shadow;
                 o.floor_blocks[o.count] = has_floor && floor_t(shadow, floor) < kInfinity;
-                o.light[o.count] = {path.weight, n_dot_l, dot(r, l), path.corner};
+                o.light[o.count] = {path.weight, n_dot_l, dot(r, l[li]), path.corner};
                 o.count += n_dot_l > 0;
             }
             // Written whether or not the hit reflects, as the shadow rays are: a floor hit
