@@ -212,8 +212,9 @@ struct CornerTracer {
             // from its point.
             const Ray from = on_floor ? Ray{p, nrm, 0.0, kInfinity, kNoSphere}
                                       : leaving_ray(p, nrm, hit.sphere, rule);
-            // Every light's square root and division first, then the stores: light by
-            // light, retirement waited on each square root behind the stores before it.
+            // Every light's square root and division first, then the stores: light by light,
+            // a fifth of the loop's time sat behind each square root (level 5 renders 1-2%
+            // faster so: docs/experiments.md, 2026-12-22, session 22).
             double distance[kMaxLights];
             glm::dvec3 l[kMaxLights];
             for (std::size_t li = 0; li < n_lights; ++li) {
