@@ -6,11 +6,14 @@
 // packet of scattered rays, which comes near nearly all of them, tests all nine); the
 // others are taken a phase at a time, as a single visit takes them (family_visit.h): every
 // child's full-width projection and sphere test, the hits, then every child's bound test, so
-// each lane does exactly the single walk's tests and the answers are its bits. A
-// pushed child keeps every ray's squared entry test and the mask of rays that met its bound;
-// when it is popped, rays whose closest hit is nearer drop out. Per-ISA code.
+// each lane does exactly the single walk's tests and the answers are its bits (an any-hit
+// packet takes the bound tests with the projections, which gives the same bits: see the
+// visit). A closest-hit packet's pushed child keeps every ray's squared entry test and the
+// mask of rays that met its bound; when it is popped, rays whose closest hit is nearer drop
+// out. An any-hit packet's keeps only the mask. Per-ISA code.
 
 #include <cstdint>
+#include <type_traits>
 
 #include "backends/common/family_visit.h"
 #include "backends/common/nine_hand_off.h"
@@ -33,6 +36,16 @@ struct PacketEntry {
     std::int32_t depth;
 };
 
+/// A node still to visit by some rays of an any-hit packet. It needs no entry distances: a
+/// ray not yet blocked keeps tfar as its closest hit, so a bound it met when the node was
+/// pushed is still within its segment when the node is popped.
+template <typename Node>
+struct AnyHitEntry {
+    unsigned rays;  ///< the rays that met the bound
+    Node node;
+    std::int32_t depth;
+};
+
 /// Walks the rays of `r` through `source`'s flake; `hits` takes what each finds. A
 /// closest-hit packet that `Splits` hands its rays to single walks at a node where
 /// kSingleAtMost or fewer are left (nine_hand_off.h). The choice is made at compile time: a
@@ -42,7 +55,8 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
                  TraversalCounts* counts) {
     static_assert(!(AnyHit && Splits), "only closest-hit packets split (ray_coherence.h)");
     using Id = typename Source::Id;
-    using Entry = PacketEntry<W, typename Source::Node>;
+    using Node = typename Source::Node;
+    using Entry = std::conditional_t<AnyHit, AnyHitEntry<Node>, PacketEntry<W, Node>>;
     if constexpr (Count) ++counts->packets;
     const UInts<W> zero_u{};
     // Lanes without a ray to trace get an empty segment, so they meet nothing (their
@@ -78,21 +92,29 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
     const PacketBeam beam = Splits ? PacketBeam{} : packet_beam<W>(r, traced);
     Entry stack[9 * Source::kMaxLevel + 1];
     int top = 0;
-    stack[top++] = Entry{tnear, splat<W>(INFINITY), live, 0.0f, source.root(), 0};
+    if constexpr (AnyHit)
+        stack[top++] = Entry{live, source.root(), 0};
+    else
+        stack[top++] = Entry{tnear, splat<W>(INFINITY), live, 0.0f, source.root(), 0};
     while (top > 0) {
         // The popped slot is read here, before any push can overwrite it; what the visit
         // needs later (the node, its depth) is copied out.
         const Entry& popped = stack[--top];
-        // Rays whose closest hit lies before the bound's entry drop out: b - sqrt(disc) >
-        // closest, squared as in the single walk (a tie is kept: a lower id may lie there).
-        const Floats<W> to_far = popped.along - closest;
-        const unsigned beyond = cmp_bits<Cmp::kGt, W>(to_far, splat<W>(0.0f)) &
-                                cmp_bits<Cmp::kGt, W>(to_far * to_far, popped.disc);
-        const unsigned active = popped.rays & live & ~beyond;
+        unsigned active = popped.rays & live;
+        if constexpr (!AnyHit) {
+            // Rays whose closest hit lies before the bound's entry drop out: b - sqrt(disc) >
+            // closest, squared as in the single walk (a tie is kept: a lower id may lie
+            // there).
+            const Floats<W> to_far = popped.along - closest;
+            active &= ~(cmp_bits<Cmp::kGt, W>(to_far, splat<W>(0.0f)) &
+                        cmp_bits<Cmp::kGt, W>(to_far * to_far, popped.disc));
+        }
         if (!active) continue;
-        if (Splits && __builtin_popcount(active) <= kSingleAtMost) {
-            walk_singly<Count>(source, r, popped, active, hits, closest, counts);
-            continue;
+        if constexpr (Splits) {
+            if (__builtin_popcount(active) <= kSingleAtMost) {
+                walk_singly<Count>(source, r, popped, active, hits, closest, counts);
+                continue;
+            }
         }
         const typename Source::Node node = popped.node;
         const int depth = popped.depth + 1;  // the children's depth
@@ -124,8 +146,13 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
         // closest hit after them (as a single visit does), then the pushes. Taken a child at
         // a time, the branches on "some ray meets the sphere" and "some ray meets the bound"
         // went either way, missed one time in four (docs/experiments.md, session 17).
+        // An any-hit walk takes the bound tests in the first phase: a ray's closest hit is
+        // its tfar until a sphere blocks it, and a blocked ray leaves `live`, so testing
+        // before the spheres and keeping the rays still live after them gives the same
+        // answers, one loop fewer (docs/experiments.md, 2026-12-22, session 23).
         LaneProjection<W> proj[9];
         unsigned within[9], met = 0;
+        unsigned meets[9], entered = 0;
         for (unsigned near = near_children; near; near &= near - 1) {
             const int j = __builtin_ctz(near);
             const glm::vec3 c = family.centre(j);
@@ -136,6 +163,14 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
             within[j] =
                 cmp_bits<Cmp::kGe, W>(radius_sq - proj[j].miss_sq, splat<W>(0.0f)) & active;
             met |= unsigned(within[j] != 0) << j;
+            if constexpr (AnyHit) {
+                if (inner) {
+                    meets[j] = segment_meets_ball_bits<W>(proj[j], bound_sq - proj[j].miss_sq,
+                                                          tnear, closest) &
+                               active;
+                    entered |= unsigned(meets[j] != 0) << j;
+                }
+            }
         }
         for (; met; met &= met - 1) {
             const int j = __builtin_ctz(met);
@@ -148,21 +183,29 @@ void walk_packet(Source& source, const FloatRayLanes<W>& r, Hits& hits,
                 return;
         }
         if (!inner) continue;
-        const auto disc = [&](int j) { return bound_sq - proj[j].miss_sq; };
-        unsigned meets[9], entered = 0;
-        for (unsigned near = near_children; near; near &= near - 1) {
-            const int j = __builtin_ctz(near);
-            meets[j] =
-                segment_meets_ball_bits<W>(proj[j], disc(j), tnear, closest) & active & live;
-            entered |= unsigned(meets[j] != 0) << j;
-        }
-        const int base = top;
-        for (; entered; entered &= entered - 1) {
-            const int j = __builtin_ctz(entered);
-            const Entry pending{proj[j].along,   disc(j),
-                                meets[j],        proj[j].along[__builtin_ctz(meets[j])],
-                                family.child(j), depth};
-            push_pending<AnyHit>(stack, base, top, pending, &Entry::key);
+        if constexpr (AnyHit) {
+            // In child order (push_pending()), the rays a sphere blocked taken out.
+            for (; entered; entered &= entered - 1) {
+                const int j = __builtin_ctz(entered);
+                if (const unsigned rays = meets[j] & live)
+                    stack[top++] = Entry{rays, family.child(j), depth};
+            }
+        } else {
+            const auto disc = [&](int j) { return bound_sq - proj[j].miss_sq; };
+            for (unsigned near = near_children; near; near &= near - 1) {
+                const int j = __builtin_ctz(near);
+                meets[j] = segment_meets_ball_bits<W>(proj[j], disc(j), tnear, closest) &
+                           active & live;
+                entered |= unsigned(meets[j] != 0) << j;
+            }
+            const int base = top;
+            for (; entered; entered &= entered - 1) {
+                const int j = __builtin_ctz(entered);
+                const Entry pending{proj[j].along,   disc(j),
+                                    meets[j],        proj[j].along[__builtin_ctz(meets[j])],
+                                    family.child(j), depth};
+                push_sorted(stack, base, top, pending, &Entry::key);
+            }
         }
     }
 }
