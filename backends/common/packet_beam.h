@@ -6,7 +6,6 @@
 // render 0.0755 -> 0.069 s with flake-wide). Shared by flake-wide's and flake-procedural's
 // packet walks. Per-ISA code.
 
-#include <algorithm>
 
 #include "backends/common/family_visit.h"
 #include "backends/common/ray_lanes.h"
@@ -32,10 +31,7 @@ inline PacketBeam packet_beam(const FloatRayLanes<W>& r, Ints<W> traced) {
     const auto gap = [&](Floats<W> x, Floats<W> y, Floats<W> z, float x0, float y0, float z0) {
         const Floats<W> ax = x - splat<W>(x0), ay = y - splat<W>(y0), az = z - splat<W>(z0);
         const Floats<W> g = sqrt_lanes<W>(ax * ax + ay * ay + az * az);
-        float most = 0.0f;
-        for (int i = 0; i < W; ++i)
-            if (traced[i]) most = std::max(most, g[i]);
-        return most;
+        return largest_lane<W>(traced ? g : splat<W>(0.0f));  // every gap is 0 or more
     };
     // Rounded up by far more than the few ulps of the float arithmetic above.
     constexpr float kSlack = 1.001f;

@@ -110,6 +110,25 @@ inline Floats<W> min_lanes(Floats<W> a, Floats<W> b) {
     return a < b ? a : b;
 }
 
+/// The largest lane of v (none NaN), by halving: the same value as a max taken lane by lane,
+/// in log2(W) steps instead of W.
+template <int W>
+inline float largest_lane(Floats<W> v) {
+    if constexpr (W >= 16)
+        v = max_lanes<W>(v, __builtin_shuffle(v, Ints<W>{8, 9, 10, 11, 12, 13, 14, 15, 0, 1, 2,
+                                                         3, 4, 5, 6, 7}));
+    if constexpr (W >= 8) {
+        Ints<W> half{};
+        for (int l = 0; l < W; ++l) half[l] = (l & ~7) | ((l + 4) & 7);
+        v = max_lanes<W>(v, __builtin_shuffle(v, half));
+    }
+    Ints<W> quarter{}, eighth{};
+    for (int l = 0; l < W; ++l) quarter[l] = l ^ 2, eighth[l] = l ^ 1;
+    v = max_lanes<W>(v, __builtin_shuffle(v, quarter));
+    v = max_lanes<W>(v, __builtin_shuffle(v, eighth));
+    return v[0];
+}
+
 template <int W>
 inline Floats<W> sqrt_lanes(Floats<W> v) {
 #if defined(__AVX512F__)
