@@ -20,6 +20,19 @@ typedef double Doubles __attribute__((vector_size(kDoubleWidth * sizeof(double))
 typedef std::int64_t Longs __attribute__((vector_size(kDoubleWidth * sizeof(std::int64_t))));
 typedef float HalfFloats __attribute__((vector_size(kDoubleWidth * sizeof(float))));
 
+/// Two halves of rounded doubles as one float register, without a trip through memory (a
+/// store of halves then a load of the whole stalls on store forwarding).
+inline Floats<kWidth> join_halves(HalfFloats lo, HalfFloats hi) {
+#if defined(__AVX512F__)
+    return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14,
+                                   15);
+#elif defined(__AVX__)
+    return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
+#else
+    return __builtin_shufflevector(lo, hi, 0, 1, 2, 3);
+#endif
+}
+
 /// v in every lane, as it is (see splat() in simd_lanes.h).
 inline Doubles splat_double(double v) {
     return __builtin_shuffle(Doubles{v}, Longs{});  // lane 0 everywhere

@@ -124,6 +124,7 @@ inline RayLanes<W> load_rays(const Ray* rays, int n, UInts<W>& ignore) {
 template <int W>
 inline FloatRayLanes<W> to_float_rays(const RayLanes<W>& r, const UInts<W>& ignore, int n,
                                       SceneBall scene) {
+    static_assert(W == 2 * kDoubleWidth, "a group is two registers of doubles");
     FloatRayLanes<W> out;
     out.n = n;
     out.ignore = ignore;
@@ -131,7 +132,11 @@ inline FloatRayLanes<W> to_float_rays(const RayLanes<W>& r, const UInts<W>& igno
     const Doubles zero = splat_double(0.0), inf = splat_double(INFINITY);
     const double outside = scene.radius + kRebaseMargin;
     const Doubles outside_sq = splat_double(outside * outside);
-    for (int c = 0; c < W / kDoubleWidth; ++c) {
+    // Each field's two halves, joined into its register at the end: stored half by half
+    // into the lanes, each register read back whole stalled on store forwarding
+    // (docs/experiments.md, 2026-12-22, session 23).
+    HalfFloats ox[2], oy[2], oz[2], dx[2], dy[2], dz[2], tnear_f[2], tfar_f[2];
+    for (int c = 0; c < 2; ++c) {
         const DoubleVec3 o{chunk<Doubles>(r.ox, c), chunk<Doubles>(r.oy, c),
                            chunk<Doubles>(r.oz, c)};
         const DoubleVec3 d{chunk<Doubles>(r.dx, c), chunk<Doubles>(r.dy, c),
@@ -164,16 +169,17 @@ inline FloatRayLanes<W> to_float_rays(const RayLanes<W>& r, const UInts<W>& igno
         const auto to_float = [&](Doubles v) {
             return __builtin_convertvector(live ? v : zero, HalfFloats);
         };
-        float* f = nullptr;
-        f = reinterpret_cast<float*>(&out.ox), put_chunk(f, c, to_float(o.x + d.x * shift));
-        f = reinterpret_cast<float*>(&out.oy), put_chunk(f, c, to_float(o.y + d.y * shift));
-        f = reinterpret_cast<float*>(&out.oz), put_chunk(f, c, to_float(o.z + d.z * shift));
-        f = reinterpret_cast<float*>(&out.dx), put_chunk(f, c, to_float(d.x));
-        f = reinterpret_cast<float*>(&out.dy), put_chunk(f, c, to_float(d.y));
-        f = reinterpret_cast<float*>(&out.dz), put_chunk(f, c, to_float(d.z));
-        f = reinterpret_cast<float*>(&out.tnear), put_chunk(f, c, to_float(tnear - shift));
-        f = reinterpret_cast<float*>(&out.tfar), put_chunk(f, c, to_float(tfar - shift));
+        ox[c] = to_float(o.x + d.x * shift), oy[c] = to_float(o.y + d.y * shift);
+        oz[c] = to_float(o.z + d.z * shift);
+        dx[c] = to_float(d.x), dy[c] = to_float(d.y), dz[c] = to_float(d.z);
+        tnear_f[c] = to_float(tnear - shift), tfar_f[c] = to_float(tfar - shift);
     }
+    out.ox = join_halves(ox[0], ox[1]), out.oy = join_halves(oy[0], oy[1]);
+    out.oz = join_halves(oz[0], oz[1]);
+    out.dx = join_halves(dx[0], dx[1]), out.dy = join_halves(dy[0], dy[1]);
+    out.dz = join_halves(dz[0], dz[1]);
+    out.tnear = join_halves(tnear_f[0], tnear_f[1]),
+    out.tfar = join_halves(tfar_f[0], tfar_f[1]);
     return out;
 }
 

@@ -27,19 +27,6 @@ struct FloatFamily {
     Floats<kWidth> x[kFloatChunks], y[kFloatChunks], z[kFloatChunks];
 };
 
-/// Two halves of rounded doubles as one float register, without a trip through memory (a
-/// store of halves then a load of the whole stalls on store forwarding).
-inline Floats<kWidth> join_halves(HalfFloats lo, HalfFloats hi) {
-#if defined(__AVX512F__)
-    return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14,
-                                   15);
-#elif defined(__AVX__)
-    return __builtin_shufflevector(lo, hi, 0, 1, 2, 3, 4, 5, 6, 7);
-#else
-    return __builtin_shufflevector(lo, hi, 0, 1, 2, 3);
-#endif
-}
-
 /// Places the children of the node at `center` with `axis` `distance` from it, in double
 /// lanes with the generator's arithmetic (family_lanes.h), and rounds them to float.
 [[gnu::always_inline]] inline void place_rounded_family(const ProceduralScene& s,
