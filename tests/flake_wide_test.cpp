@@ -91,5 +91,32 @@ TEST(FlakeWide, ScatteredPacketsSplitIntoSingleWalks) {
     EXPECT_LT(split->packet_nodes, whole->packet_nodes);
 }
 
+// A ray's ignored id is a 64-bit SphereId; the stored layout keeps 32-bit ids. An id beyond 32
+// bits names no stored sphere, so it must ignore nothing: cut to its low 32 bits it would
+// ignore the sphere with that number, in every walk, packet or single.
+TEST(FlakeWide, AnIgnoredIdBeyond32BitsIgnoresNothing) {
+    const Ray down{glm::dvec3(0, 0, -4.5), glm::dvec3(0, 0, 1)};
+    const auto oracle = test::build_backend("bruteforce", 3);
+    Hit expected;
+    oracle->intersect({&down, 1}, {&expected, 1});
+    ASSERT_TRUE(expected.hit());
+    std::vector<Ray> rays(8, down);
+    for (Ray& r : rays) r.ignore_sphere = (SphereId{1} << 32) + expected.sphere;
+    std::vector<std::string> specs = test::variant_specs("flake-wide");
+    specs.push_back("flake-wide");
+    for (const std::string& spec : specs) {
+        const auto backend = test::build_backend(spec, 3);
+        std::vector<Hit> hits(rays.size());
+        backend->intersect(rays, hits);
+        std::vector<std::uint8_t> blocked(rays.size());
+        backend->occluded(rays, blocked);
+        for (std::size_t k = 0; k < rays.size(); ++k) {
+            EXPECT_EQ(hits[k].sphere, expected.sphere) << spec << " ray " << k;
+            EXPECT_EQ(hits[k].t, expected.t) << spec << " ray " << k;
+            EXPECT_EQ(blocked[k], 1u) << spec << " ray " << k;
+        }
+    }
+}
+
 }  // namespace
 }  // namespace sphereflake

@@ -41,8 +41,16 @@ struct NineWalk {
             const RayLanes<W> lanes = load_rays<W>(rays.data() + k0, n, ignore32);
             const FloatRayLanes<W> frays =
                 to_float_rays<W>(lanes, ignore32, n, kFlakeSceneBall);
-            Id ignore[W];  // every bit of each ray's ignored sphere
-            for (int l = 0; l < n; ++l) ignore[l] = static_cast<Id>(rays[k0 + l].ignore_sphere);
+            // Each ray's ignored sphere in the layout's ids: every bit of it where they are
+            // 64 bits wide, else the narrowed id (cut to 32 bits instead, an id beyond them
+            // would have ignored the stored sphere with its low bits).
+            Id ignore[W];
+            for (int l = 0; l < n; ++l) {
+                if constexpr (sizeof(Id) < sizeof(SphereId))
+                    ignore[l] = static_cast<Id>(ignore32[l]);
+                else
+                    ignore[l] = static_cast<Id>(rays[k0 + l].ignore_sphere);
+            }
             FoundLanes<W, Id> found;
             const auto depth_of = [&](int d) -> const auto& {
                 return s.depths[std::size_t(d)];
