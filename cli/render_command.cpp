@@ -41,6 +41,15 @@ nlohmann::ordered_json rays_json(const RayCounts& c) {
             {"by_depth", depths}};
 }
 
+/// Where a corner-ray render's time went (PhaseSeconds), in seconds summed over its threads.
+nlohmann::ordered_json phases_json(const PhaseSeconds& p) {
+    return {{"eye", p.eye},
+            {"reflected", p.reflected},
+            {"shadow_from_spheres", p.shadow_from_spheres},
+            {"shadow_from_floor", p.shadow_from_floor},
+            {"shading", p.shading}};
+}
+
 /// What --stats says of every render: the run, the scene and the structure.
 nlohmann::ordered_json run_json(const RenderOptions& o, int threads, const BuildStats& build,
                                 const std::string& isa) {
@@ -80,6 +89,8 @@ nlohmann::ordered_json stats_json(const RenderOptions& o, int threads, const Bui
     stats["shadow_rays"] = render.shadow_rays;
     stats["rays"] = render.rays();
     stats["rays_by_kind"] = rays_json(render.counts);
+    if (find_scene(o.scene)->corner_rays)
+        stats["phase_thread_seconds"] = phases_json(render.phases);
     stats["mrays_per_second"] = render.mrays_per_second();
     add_memory_and_output(stats, o, build);
     return stats;
@@ -131,6 +142,11 @@ void print_summary(const RenderOptions& o, int threads, const BuildStats& build,
                     format_count(c.eye_hits()).c_str(), format_count(c.reflected()).c_str(),
                     format_count(c.shadow_total()).c_str());
         print_spd_comparison(o, c);
+        const PhaseSeconds& p = render.phases;
+        std::printf(
+            "  time        backend: eye %.3f s, reflected %.3f s, shadow %.3f s (from spheres) "
+            "+ %.3f s (from the floor); renderer %.3f s (thread-seconds)\n",
+            p.eye, p.reflected, p.shadow_from_spheres, p.shadow_from_floor, p.shading);
     } else {
         std::printf("  rays        %s (%s primary, %s shadow)\n",
                     format_count(render.rays()).c_str(),

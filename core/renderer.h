@@ -41,8 +41,25 @@ struct RayCounts {
     }
 };
 
+/// Where a corner-ray render's time went, in seconds summed over the threads that traced
+/// tiles: the backend's batches by kind, and the rest of the tiles' work (camera rays, shading,
+/// making the next rays, adding up the lights), which is the renderer's and the same code for
+/// every backend. Measured per batch with the time-stamp counter; zero for the 2005 tracer.
+struct PhaseSeconds {
+    double eye = 0;                  ///< intersect() of the eye rays
+    double reflected = 0;            ///< intersect() of the reflection rays, every depth
+    double shadow_from_spheres = 0;  ///< occluded() of shadow rays leaving spheres
+    double shadow_from_floor = 0;    ///< occluded() of shadow rays leaving the floor
+    double shading = 0;              ///< the rest of the tiles' time
+
+    double total() const {
+        return eye + reflected + shadow_from_spheres + shadow_from_floor + shading;
+    }
+};
+
 struct RenderStats {
     double render_seconds = 0;
+    PhaseSeconds phases;
     std::uint64_t primary_rays = 0;
     std::uint64_t shadow_rays = 0;
     std::uint64_t reflected_rays = 0;

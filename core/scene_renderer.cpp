@@ -14,6 +14,7 @@
 #include <tbb/combinable.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <x86intrin.h>
 
 #include "core/corner_camera.h"
 #include "core/surface_shading.h"
@@ -33,6 +34,18 @@ constexpr int kBlock = 4;
 /// A tile's corners: the most rays of any of its generations.
 constexpr std::size_t kTileCorners = std::size_t{kTileSize} * kTileSize;
 static_assert(kTileCorners <= 65536, "sort_by_sphere() keeps a hit's index in 16 bits");
+
+/// Time-stamp-counter ticks of a tile's phases (PhaseSeconds): read around each batch, at
+/// about 11 ns a read (steady_clock took 29 ns, some 0.4% of a level-5 balls render).
+struct PhaseTicks {
+    std::uint64_t eye = 0, reflected = 0, shadow[2] = {}, tiles = 0;
+
+    PhaseTicks& operator+=(const PhaseTicks& o) {
+        eye += o.eye, reflected += o.reflected, tiles += o.tiles;
+        shadow[0] += o.shadow[0], shadow[1] += o.shadow[1];
+        return *this;
+    }
+};
 
 /// A ray still on its way, and what its answer is worth to the corner it started from.
 struct PathRay {
@@ -73,6 +86,7 @@ struct CornerTracer {
     int columns;          ///< corners per row: width + 1
     glm::dvec3* colours;  ///< the corner grid
     RayCounts counts;
+    PhaseTicks ticks;
 
     /// A generation's rays (the first n of `rays`), and what reaches the next one.
     std::vector<Ray> rays, next_rays;
@@ -116,6 +130,7 @@ struct CornerTracer {
     SecondaryRays* capture = nullptr;  ///< where this tile's secondary rays go, if kept
 
     void trace(int row0, int row1, int col0, int col1) {
+        const std::uint64_t tile_start = __rdtsc();
         std::size_t n = 0;
         for (int bi = row0; bi < row1; bi += kBlock)
             for (int bj = col0; bj < col1; bj += kBlock)
@@ -130,7 +145,9 @@ struct CornerTracer {
         for (int depth = 1; n > 0; ++depth) {
             const auto d = static_cast<std::size_t>(depth);
             counts.traced[d] += n;
+            const std::uint64_t batch_start = __rdtsc();
             backend->intersect({rays.data(), n}, {hits.data(), n});
+            (depth == 1 ? ticks.eye : ticks.reflected) += __rdtsc() - batch_start;
             const std::size_t reflected = shade(n, depth, rule);
             if (capture)
                 capture->reflected.insert(capture->reflected.end(), next_rays.begin(),
@@ -139,6 +156,7 @@ struct CornerTracer {
             std::swap(rays, next_rays), std::swap(paths, next_paths);
             n = reflected;
         }
+        ticks.tiles += __rdtsc() - tile_start;
     }
 
   private:
@@ -297,7 +315,9 @@ struct CornerTracer {
                 if (capture)
                     capture->shadow.insert(capture->shadow.end(), shadow_rays.begin(),
                                            shadow_rays.end());
+                const std::uint64_t batch_start = __rdtsc();
                 backend->occluded(shadow_rays, {blocked.data(), t.count});
+                ticks.shadow[kind] += __rdtsc() - batch_start;
                 // The rays that got through (past the spheres and the floor), listed without a
                 // branch on each (which goes either way), then lit in their order.
                 const std::uint8_t* const is_blocked = blocked.data();
@@ -324,6 +344,20 @@ struct CornerTracer {
     }
 };
 
+/// The phases' ticks in seconds, at the rate the counter kept over the whole render.
+PhaseSeconds phase_seconds(const PhaseTicks& t, std::uint64_t render_ticks, double seconds) {
+    if (render_ticks == 0 || seconds <= 0) return {};
+    const double per_tick = seconds / static_cast<double>(render_ticks);
+    const auto in_seconds = [&](std::uint64_t ticks) { return double(ticks) * per_tick; };
+    PhaseSeconds p;
+    p.eye = in_seconds(t.eye), p.reflected = in_seconds(t.reflected);
+    p.shadow_from_spheres = in_seconds(t.shadow[0]);
+    p.shadow_from_floor = in_seconds(t.shadow[1]);
+    const std::uint64_t batches = t.eye + t.reflected + t.shadow[0] + t.shadow[1];
+    p.shading = in_seconds(t.tiles > batches ? t.tiles - batches : 0);
+    return p;
+}
+
 RenderResult render_corners(const Backend& backend, const Scene& scene, const View& view,
                             const RenderProgress& progress,
                             std::vector<SecondaryRays>* tiles = nullptr) {
@@ -335,6 +369,7 @@ RenderResult render_corners(const Backend& backend, const Scene& scene, const Vi
         CornerTracer(backend, scene, camera, columns, colours.data()));
 
     const auto start = std::chrono::steady_clock::now();
+    const std::uint64_t start_ticks = __rdtsc();
     const int tile_rows = (rows + kTileSize - 1) / kTileSize,
               tile_columns = (columns + kTileSize - 1) / kTileSize;
     if (tiles) tiles->resize(static_cast<std::size_t>(tile_rows) * tile_columns);
@@ -375,7 +410,10 @@ RenderResult render_corners(const Backend& backend, const Scene& scene, const Vi
     RenderStats& stats = result.stats;
     stats.render_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    for (const CornerTracer& t : tracers) stats.counts += t.counts;
+    const std::uint64_t render_ticks = __rdtsc() - start_ticks;
+    PhaseTicks ticks;
+    for (const CornerTracer& t : tracers) stats.counts += t.counts, ticks += t.ticks;
+    stats.phases = phase_seconds(ticks, render_ticks, stats.render_seconds);
     stats.primary_rays = stats.counts.eye();
     stats.reflected_rays = stats.counts.reflected();
     stats.shadow_rays = stats.counts.shadow_total();

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include "backends/registry.h"
 #include "core/scene_renderer.h"
@@ -111,6 +112,23 @@ TEST(BallsScene, CountsRaysAsSpdsTableDoes) {
     // Reflections stop at depth 5, the eye ray being depth 1.
     EXPECT_GT(c.traced[5], 0u);
     EXPECT_EQ(c.traced[6], 0u);
+}
+
+// Every phase of a render takes time, and together they are the tiles' threads' time: no more
+// than the threads' share of the render (1% over for the counter's rate, which is measured
+// against the clock over the render itself), and most of it (the rest is the pixels' sums and
+// the pool starting). The 2005 tracer has no phases.
+TEST(BallsScene, PhasesAddUpToTheThreadsTime) {
+    const RenderResult r = render_balls("flake-wide", 4, View{128, 128, 1});
+    const PhaseSeconds& p = r.stats.phases;
+    for (const double seconds :
+         {p.eye, p.reflected, p.shadow_from_spheres, p.shadow_from_floor, p.shading})
+        EXPECT_GT(seconds, 0.0);
+    const int threads = tbb::this_task_arena::max_concurrency();
+    EXPECT_LE(p.total(), 1.01 * threads * r.stats.render_seconds);
+    EXPECT_GT(p.total(), 0.5 * r.stats.render_seconds);
+    const auto backend = test::build_backend("flake-wide", 3);
+    EXPECT_EQ(render(*backend, View{32, 32, 1}).stats.phases.total(), 0.0);
 }
 
 }  // namespace

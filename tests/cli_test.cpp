@@ -139,6 +139,10 @@ TEST_F(CliTest, BallsSceneRendersColourAndCountsRaysByKind) {
     EXPECT_EQ(stats["primary_rays"], 41 * 25);
     EXPECT_GT(rays["reflected"].get<std::uint64_t>(), 0u);
     EXPECT_EQ(rays["by_depth"].size(), 5u);
+    EXPECT_NE(run.out.find("(thread-seconds)"), std::string::npos) << run.out;
+    for (const char* phase :
+         {"eye", "reflected", "shadow_from_spheres", "shadow_from_floor", "shading"})
+        EXPECT_GE(stats["phase_thread_seconds"][phase].get<double>(), 0.0) << phase;
     // --count walks exactly the rays the render traced: eye, reflected and shadow.
     EXPECT_EQ(stats["counts"]["rays"], stats["rays"]);
     EXPECT_GT(stats["counts"]["nodes_per_ray"].get<double>(), 0);
@@ -164,6 +168,7 @@ TEST_F(CliTest, RenderWritesImageSummaryAndStats) {
           "render_seconds", "primary_rays", "shadow_rays", "rays", "mrays_per_second",
           "memory_bytes", "bytes_per_sphere"})
         EXPECT_TRUE(stats.contains(field)) << field;
+    EXPECT_FALSE(stats.contains("phase_thread_seconds"));  // the 2005 tracer has no phases
     EXPECT_EQ(stats["backend"], kDefaultBackend);
     EXPECT_EQ(stats["isa"], isa_name(best_isa()));
     EXPECT_EQ(stats["spheres"], 91);
