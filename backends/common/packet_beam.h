@@ -6,7 +6,6 @@
 // render 0.0755 -> 0.069 s with flake-wide). Shared by flake-wide's and flake-procedural's
 // packet walks. Per-ISA code.
 
-
 #include "backends/common/family_visit.h"
 #include "backends/common/ray_lanes.h"
 
