@@ -47,7 +47,7 @@ nlohmann::ordered_json phases_json(const PhaseSeconds& p) {
             {"reflected", p.reflected},
             {"shadow_from_spheres", p.shadow_from_spheres},
             {"shadow_from_floor", p.shadow_from_floor},
-            {"shading", p.shading}};
+            {"renderer", p.renderer}};
 }
 
 /// What --stats says of every render: the run, the scene and the structure.
@@ -146,7 +146,7 @@ void print_summary(const RenderOptions& o, int threads, const BuildStats& build,
         std::printf(
             "  time        backend: eye %.3f s, reflected %.3f s, shadow %.3f s (from spheres) "
             "+ %.3f s (from the floor); renderer %.3f s (thread-seconds)\n",
-            p.eye, p.reflected, p.shadow_from_spheres, p.shadow_from_floor, p.shading);
+            p.eye, p.reflected, p.shadow_from_spheres, p.shadow_from_floor, p.renderer);
     } else {
         std::printf("  rays        %s (%s primary, %s shadow)\n",
                     format_count(render.rays()).c_str(),

@@ -50,10 +50,10 @@ struct PhaseSeconds {
     double reflected = 0;            ///< intersect() of the reflection rays, every depth
     double shadow_from_spheres = 0;  ///< occluded() of shadow rays leaving spheres
     double shadow_from_floor = 0;    ///< occluded() of shadow rays leaving the floor
-    double shading = 0;              ///< the rest of the tiles' time
+    double renderer = 0;             ///< the rest of the tiles' time
 
     double total() const {
-        return eye + reflected + shadow_from_spheres + shadow_from_floor + shading;
+        return eye + reflected + shadow_from_spheres + shadow_from_floor + renderer;
     }
 };
 

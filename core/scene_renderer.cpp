@@ -354,7 +354,7 @@ PhaseSeconds phase_seconds(const PhaseTicks& t, std::uint64_t render_ticks, doub
     p.shadow_from_spheres = in_seconds(t.shadow[0]);
     p.shadow_from_floor = in_seconds(t.shadow[1]);
     const std::uint64_t batches = t.eye + t.reflected + t.shadow[0] + t.shadow[1];
-    p.shading = in_seconds(t.tiles > batches ? t.tiles - batches : 0);
+    p.renderer = in_seconds(t.tiles > batches ? t.tiles - batches : 0);
     return p;
 }
 

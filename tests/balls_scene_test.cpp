@@ -122,7 +122,7 @@ TEST(BallsScene, PhasesAddUpToTheThreadsTime) {
     const RenderResult r = render_balls("flake-wide", 4, View{128, 128, 1});
     const PhaseSeconds& p = r.stats.phases;
     for (const double seconds :
-         {p.eye, p.reflected, p.shadow_from_spheres, p.shadow_from_floor, p.shading})
+         {p.eye, p.reflected, p.shadow_from_spheres, p.shadow_from_floor, p.renderer})
         EXPECT_GT(seconds, 0.0);
     const int threads = tbb::this_task_arena::max_concurrency();
     EXPECT_LE(p.total(), 1.01 * threads * r.stats.render_seconds);

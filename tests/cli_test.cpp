@@ -141,7 +141,7 @@ TEST_F(CliTest, BallsSceneRendersColourAndCountsRaysByKind) {
     EXPECT_EQ(rays["by_depth"].size(), 5u);
     EXPECT_NE(run.out.find("(thread-seconds)"), std::string::npos) << run.out;
     for (const char* phase :
-         {"eye", "reflected", "shadow_from_spheres", "shadow_from_floor", "shading"})
+         {"eye", "reflected", "shadow_from_spheres", "shadow_from_floor", "renderer"})
         EXPECT_GE(stats["phase_thread_seconds"][phase].get<double>(), 0.0) << phase;
     // --count walks exactly the rays the render traced: eye, reflected and shadow.
     EXPECT_EQ(stats["counts"]["rays"], stats["rays"]);

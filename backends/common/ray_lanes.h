@@ -174,11 +174,13 @@ inline FloatRayLanes<W> to_float_rays(const RayLanes<W>& r, const UInts<W>& igno
         dx[c] = to_float(d.x), dy[c] = to_float(d.y), dz[c] = to_float(d.z);
         tnear_f[c] = to_float(tnear - shift), tfar_f[c] = to_float(tfar - shift);
     }
-    out.ox = join_halves(ox[0], ox[1]), out.oy = join_halves(oy[0], oy[1]);
+    out.ox = join_halves(ox[0], ox[1]);
+    out.oy = join_halves(oy[0], oy[1]);
     out.oz = join_halves(oz[0], oz[1]);
-    out.dx = join_halves(dx[0], dx[1]), out.dy = join_halves(dy[0], dy[1]);
+    out.dx = join_halves(dx[0], dx[1]);
+    out.dy = join_halves(dy[0], dy[1]);
     out.dz = join_halves(dz[0], dz[1]);
-    out.tnear = join_halves(tnear_f[0], tnear_f[1]),
+    out.tnear = join_halves(tnear_f[0], tnear_f[1]);
     out.tfar = join_halves(tfar_f[0], tfar_f[1]);
     return out;
 }
