@@ -35,8 +35,9 @@ constexpr int kBlock = 4;
 constexpr std::size_t kTileCorners = std::size_t{kTileSize} * kTileSize;
 static_assert(kTileCorners <= 65536, "sort_by_sphere() keeps a hit's index in 16 bits");
 
-/// Time-stamp-counter ticks of a tile's phases (PhaseSeconds): read around each batch, at
-/// about 11 ns a read (steady_clock took 29 ns, some 0.4% of a level-5 balls render).
+/// Time-stamp-counter ticks of a tile's phases (PhaseSeconds), read around each batch: 11 ns a
+/// read where steady_clock took 29 ns; the reads cost about 0.5% of a level-5 balls render
+/// (docs/experiments.md, 2026-12-22, session 23).
 struct PhaseTicks {
     std::uint64_t eye = 0, reflected = 0, shadow[2] = {}, tiles = 0;
 
