@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/exact_math.h"
+#include "core/four_doubles.h"
 
 namespace sphereflake {
 
@@ -19,6 +20,22 @@ CornerCamera::CornerCamera(const SceneView& view, int width, int height)
 Ray CornerCamera::corner_ray(int i, int j) const {
     const double x = (j - half_width_) * pitch_, y = (half_height_ - i) * pitch_;
     return Ray{eye_, normalize(forward_ + right_ * x + up_ * y), hither_};
+}
+
+void CornerCamera::corner_rays(int i, int j, int count, Ray* out) const {
+    // corner_ray()'s expressions, lane by lane in the same order.
+    const FourDoubles columns{double(j), double(j + 1), double(j + 2), double(j + 3)};
+    const FourDoubles x = (columns - half_width_) * pitch_;
+    const double y = (half_height_ - i) * pitch_;
+    const FourDoubles dx = forward_.x + right_.x * x + up_.x * y,
+                      dy = forward_.y + right_.y * x + up_.y * y,
+                      dz = forward_.z + right_.z * x + up_.z * y;
+    FourDoubles length = dx * dx + dy * dy + dz * dz;
+    take_sqrt(length);
+    const FourDoubles inv = 1.0 / length;
+    const FourDoubles ux = dx * inv, uy = dy * inv, uz = dz * inv;
+    for (int lane = 0; lane < count; ++lane)
+        out[lane] = Ray{eye_, {ux[lane], uy[lane], uz[lane]}, hither_};
 }
 
 }  // namespace sphereflake

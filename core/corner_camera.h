@@ -20,6 +20,10 @@ class CornerCamera {
     /// The ray through corner (row i, column j); tnear is NFF's hither.
     Ray corner_ray(int i, int j) const;
 
+    /// The rays through corners (i, j) to (i, j + count - 1), count at most 4, into out: the
+    /// bits corner_ray() gives, with the four square roots and divisions done at once.
+    void corner_rays(int i, int j, int count, Ray* out) const;
+
   private:
     glm::dvec3 eye_, forward_, right_, up_;
     double pitch_, half_width_, half_height_, hither_;

@@ -17,6 +17,7 @@
 #include <x86intrin.h>
 
 #include "core/corner_camera.h"
+#include "core/four_doubles.h"
 #include "core/surface_shading.h"
 
 namespace sphereflake {
@@ -31,6 +32,7 @@ constexpr int kTileSize = 32;
 /// row order (BM_Render, balls, levels 5 and 7): every backend 1-8% faster, the project's
 /// layouts the most (docs/experiments.md). The order of a corner's own sums is unchanged.
 constexpr int kBlock = 4;
+static_assert(kBlock == 4, "a block's row is one CornerCamera::corner_rays() call");
 /// A tile's corners: the most rays of any of its generations.
 constexpr std::size_t kTileCorners = std::size_t{kTileSize} * kTileSize;
 static_assert(kTileCorners <= 65536, "sort_by_sphere() keeps a hit's index in 16 bits");
@@ -56,6 +58,11 @@ struct PathRay {
     double weight;
 };
 
+/// Four lights' positions, a coordinate to a value and a light to a lane: the shading loop
+/// works out four lights' square roots and divisions at once.
+struct LightQuad {
+    FourDoubles x, y, z;
+};
 /// The most lights a scene may have: a generation's per-light outputs are kept on the stack
 /// while it is shaded (CornerTracer::shade_generation()). The balls scene has three.
 constexpr std::size_t kMaxLights = 8;
@@ -135,13 +142,15 @@ struct CornerTracer {
         std::size_t n = 0;
         for (int bi = row0; bi < row1; bi += kBlock)
             for (int bj = col0; bj < col1; bj += kBlock)
-                for (int i = bi; i < std::min(row1, bi + kBlock); ++i)
-                    for (int j = bj; j < std::min(col1, bj + kBlock); ++j, ++n) {
+                for (int i = bi; i < std::min(row1, bi + kBlock); ++i) {
+                    const int count = std::min(col1, bj + kBlock) - bj;
+                    camera->corner_rays(i, bj, count, &rays[n]);
+                    for (int j = bj; j < bj + count; ++j, ++n) {
                         const std::size_t corner = static_cast<std::size_t>(i) * columns + j;
                         colours[corner] = glm::dvec3(0.0);
-                        rays[n] = camera->corner_ray(i, j);
                         paths[n] = {corner, 1.0};
                     }
+                }
         const ShadowRule rule = backend->shadow_rule();
         for (int depth = 1; n > 0; ++depth) {
             const auto d = static_cast<std::size_t>(depth);
@@ -185,10 +194,17 @@ struct CornerTracer {
             std::size_t count;
         };
         const std::size_t n_lights = kLights ? kLights : scene->lights.size();
+        const std::size_t n_quads = (n_lights + 3) / 4;
+        constexpr std::size_t kQuads = kLights ? (kLights + 3) / 4 : kMaxLights / 4;
         Out out[kMaxLights][2];
-        glm::dvec3 light[kMaxLights];
+        LightQuad quads[kQuads];
+        for (std::size_t q = 0; q < n_quads; ++q)
+            for (std::size_t lane = 0; lane < 4; ++lane) {
+                // Lanes past the last light repeat it; their values go unused.
+                const glm::dvec3& a = scene->lights[std::min(4 * q + lane, n_lights - 1)];
+                quads[q].x[lane] = a.x, quads[q].y[lane] = a.y, quads[q].z[lane] = a.z;
+            }
         for (std::size_t li = 0; li < n_lights; ++li) {
-            light[li] = scene->lights[li];
             for (std::size_t kind = 0; kind < 2; ++kind) {
                 ToLight& t = to_light[li][kind];
                 out[li][kind] = {t.rays.data(), t.floor_blocks.data(), t.light.data(), 0};
@@ -209,6 +225,57 @@ struct CornerTracer {
         std::size_t n_next = 0;
         std::uint64_t shaded = 0;
         const std::uint16_t* const sorted = depth > 1 ? sort_by_sphere(n) : nullptr;
+        // A hit at distance t along `ray`, on the floor or on a sphere: compiled once for each,
+        // so that the choice is a branch (which goes the same way for runs of hits: a later
+        // generation's floor hits come last, sort_by_sphere()) and a sphere's point does not
+        // wait for the floor's division (the renderer 2% faster: docs/experiments.md).
+        const auto shade_hit = [&](auto floor_tag, const Ray& ray, const Hit& hit,
+                                   const PathRay& path, double t) [[gnu::always_inline]] {
+            constexpr bool on_floor = decltype(floor_tag)::value;
+            const Surface& s = surface[on_floor];
+            const glm::dvec3 nrm = on_floor ? glm::dvec3(0, 0, 1) : hit.normal;
+            const glm::dvec3 p = ray.origin + ray.direction * t;
+            const glm::dvec3 r = reflect(ray.direction, nrm);
+            colour[path.corner] += path.weight * (s.colour * (s.kd * intensity));
+            // Shadow and reflection rays leave a sphere as the backend's rule says, the
+            // floor from its point.
+            const Ray from = on_floor ? Ray{p, nrm, 0.0, kInfinity, kNoSphere}
+                                      : leaving_ray(p, nrm, hit.sphere, rule);
+            // Every light's square root and division first, four lights to one operation,
+            // then the stores: the loop's time sat behind the square roots, one light at a
+            // time (the renderer 9% faster: docs/experiments.md, 2026-12-22, session 24).
+            FourDoubles distance[kQuads], lx[kQuads], ly[kQuads], lz[kQuads], n_dot_l[kQuads],
+                r_dot_l[kQuads];
+            for (std::size_t q = 0; q < n_quads; ++q) {
+                const LightQuad& four = quads[q];
+                const FourDoubles tx = four.x - p.x, ty = four.y - p.y, tz = four.z - p.z;
+                distance[q] = tx * tx + ty * ty + tz * tz;
+                take_sqrt(distance[q]);
+                const FourDoubles inv = 1.0 / distance[q];
+                lx[q] = tx * inv, ly[q] = ty * inv, lz[q] = tz * inv;
+                n_dot_l[q] = nrm.x * lx[q] + nrm.y * ly[q] + nrm.z * lz[q];
+                r_dot_l[q] = r.x * lx[q] + r.y * ly[q] + r.z * lz[q];
+            }
+            for (std::size_t li = 0; li < n_lights; ++li) {
+                const std::size_t q = li / 4, lane = li % 4;
+                Out& o = out[li][on_floor];
+                const Ray shadow{from.origin,
+                                 {lx[q][lane], ly[q][lane], lz[q][lane]},
+                                 from.tnear,
+                                 distance[q][lane],
+                                 from.ignore_sphere};
+                o.rays[o.count] = shadow;
+                o.floor_blocks[o.count] = has_floor && floor_t(shadow, floor) < kInfinity;
+                o.light[o.count] = {path.weight, n_dot_l[q][lane], r_dot_l[q][lane],
+                                    path.corner};
+                o.count += n_dot_l[q][lane] > 0;
+            }
+            // Written whether or not the hit reflects, as the shadow rays are: a floor hit
+            // (which does not) and a sphere hit (which does) alternate along silhouettes.
+            next[n_next] = Ray{from.origin, r, from.tnear, from.tfar, from.ignore_sphere};
+            next_path[n_next] = {path.corner, path.weight * s.ks};
+            n_next += (s.ks > 0) & deeper;
+        };
         for (std::size_t i = 0; i < n; ++i) {
             const std::size_t k = sorted ? sorted[i] : i;
             const Ray& ray = in[k];
@@ -221,41 +288,10 @@ struct CornerTracer {
                 continue;
             }
             ++shaded;
-            const Surface& s = surface[on_floor];
-            const double t = on_floor ? t_floor : hit.t;
-            const glm::dvec3 nrm = on_floor ? glm::dvec3(0, 0, 1) : hit.normal;
-            const glm::dvec3 p = ray.origin + ray.direction * t;
-            const glm::dvec3 r = reflect(ray.direction, nrm);
-            colour[path.corner] += path.weight * (s.colour * (s.kd * intensity));
-            // Shadow and reflection rays leave a sphere as the backend's rule says, the floor
-            // from its point.
-            const Ray from = on_floor ? Ray{p, nrm, 0.0, kInfinity, kNoSphere}
-                                      : leaving_ray(p, nrm, hit.sphere, rule);
-            // Every light's square root and division first, then the stores: light by light,
-            // a fifth of the loop's time sat behind each square root (level 5 renders 1-2%
-            // faster so: docs/experiments.md, 2026-12-22, session 22).
-            double distance[kMaxLights];
-            glm::dvec3 l[kMaxLights];
-            for (std::size_t li = 0; li < n_lights; ++li) {
-                const glm::dvec3 to = light[li] - p;
-                distance[li] = std::sqrt(dot(to, to));
-                l[li] = to * (1.0 / distance[li]);
-            }
-            for (std::size_t li = 0; li < n_lights; ++li) {
-                const double n_dot_l = dot(nrm, l[li]);
-                Out& o = out[li][on_floor];
-                const Ray shadow{from.origin, l[li], from.tnear, distance[li],
-                                 from.ignore_sphere};
-                o.rays[o.count] = shadow;
-                o.floor_blocks[o.count] = has_floor && floor_t(shadow, floor) < kInfinity;
-                o.light[o.count] = {path.weight, n_dot_l, dot(r, l[li]), path.corner};
-                o.count += n_dot_l > 0;
-            }
-            // Written whether or not the hit reflects, as the shadow rays are: a floor hit
-            // (which does not) and a sphere hit (which does) alternate along silhouettes.
-            next[n_next] = Ray{from.origin, r, from.tnear, from.tfar, from.ignore_sphere};
-            next_path[n_next] = {path.corner, path.weight * s.ks};
-            n_next += (s.ks > 0) & deeper;
+            if (on_floor)
+                shade_hit(std::true_type{}, ray, hit, path, t_floor);
+            else
+                shade_hit(std::false_type{}, ray, hit, path, hit.t);
         }
         for (std::size_t li = 0; li < n_lights; ++li)
             for (std::size_t kind = 0; kind < 2; ++kind)

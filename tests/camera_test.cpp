@@ -9,6 +9,8 @@
 #include <glm/geometric.hpp>
 
 #include "core/camera.h"
+#include "core/corner_camera.h"
+#include "core/scene.h"
 
 namespace sphereflake {
 namespace {
@@ -82,6 +84,30 @@ TEST(Camera, RowOfRaysIsBitIdenticalToOneAtATime) {
                     EXPECT_EQ(rays[k].ignore_sphere, want.ignore_sphere);
                 }
         }
+    }
+}
+
+// The balls camera's rows four corners at a time in lanes: the bits of one corner at a time,
+// for every count the renderer asks (a row's last block may hold 1 to 4 corners).
+TEST(CornerCamera, FourCornersAtOnceAreBitIdenticalToOneAtATime) {
+    for (const auto& [width, height] :
+         {std::pair{16, 16}, std::pair{37, 11}, std::pair{5, 64}}) {
+        const CornerCamera camera(scene_balls().view, width, height);
+        for (const int row : {0, height / 3, height})
+            for (int column0 = 0; column0 <= width; column0 += 4) {
+                const int count = std::min(4, width + 1 - column0);
+                Ray rays[4];
+                camera.corner_rays(row, column0, count, rays);
+                for (int c = 0; c < count; ++c) {
+                    const Ray want = camera.corner_ray(row, column0 + c);
+                    EXPECT_EQ(rays[c].origin, want.origin);
+                    EXPECT_EQ(rays[c].direction, want.direction)
+                        << width << "x" << height << " corner " << row << ", " << column0 + c;
+                    EXPECT_EQ(rays[c].tnear, want.tnear);
+                    EXPECT_EQ(rays[c].tfar, want.tfar);
+                    EXPECT_EQ(rays[c].ignore_sphere, want.ignore_sphere);
+                }
+            }
     }
 }
 
