@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include <emmintrin.h>
 #include <tbb/blocked_range2d.h>
 #include <tbb/combinable.h>
 #include <tbb/enumerable_thread_specific.h>
@@ -36,6 +37,7 @@ static_assert(kBlock == 4, "a block's row is one CornerCamera::corner_rays() cal
 /// A tile's corners: the most rays of any of its generations.
 constexpr std::size_t kTileCorners = std::size_t{kTileSize} * kTileSize;
 static_assert(kTileCorners <= 65536, "sort_by_sphere() keeps a hit's index in 16 bits");
+static_assert(kTileCorners % 16 == 0, "light_generation() reads a batch's bytes 16 at a time");
 
 /// Time-stamp-counter ticks of a tile's phases (PhaseSeconds), read around each batch: 11 ns a
 /// read where steady_clock took 29 ns; the reads cost about 0.5% of a level-5 balls render
@@ -81,7 +83,7 @@ struct CornerTracer {
         // Every array holds a whole tile's rays: a generation never has more than the last.
         constexpr std::size_t most = kTileCorners;
         rays.resize(most), next_rays.resize(most), paths.resize(most), next_paths.resize(most);
-        hits.resize(most), blocked.resize(most), reached.resize(most), order.resize(most);
+        hits.resize(most), blocked.resize(most), order.resize(most);
         to_light.resize(s.lights.size());
         for (auto& kinds : to_light)
             for (ToLight& t : kinds)
@@ -101,7 +103,6 @@ struct CornerTracer {
     std::vector<PathRay> paths, next_paths;
     std::vector<Hit> hits;
     std::vector<std::uint8_t> blocked;
-    std::vector<std::size_t> reached;  ///< the shadow rays of a batch that reach their light
     /// A later generation's hits in the order of their spheres (sort_by_sphere()).
     std::vector<std::uint16_t> order;
     /// A generation's shadow rays toward one light, traced as one batch per light: rays from
@@ -355,19 +356,26 @@ struct CornerTracer {
                 const std::uint64_t batch_start = __rdtsc();
                 backend->occluded(shadow_rays, {blocked.data(), t.count});
                 ticks.shadow[kind] += __rdtsc() - batch_start;
-                // The rays that got through (past the spheres and the floor), listed without a
-                // branch on each (which goes either way), then lit in their order.
+                // The rays that got through (past the spheres and the floor), found 16 at a
+                // time as the bits of a mask (a branch on each went either way), then lit in
+                // their order.
                 const std::uint8_t* const is_blocked = blocked.data();
-                std::size_t* const reach = reached.data();
-                std::size_t n_reached = 0;
                 const std::uint8_t* const floor_blocks = t.floor_blocks.data();
-                for (std::size_t m = 0; m < t.count; ++m)
-                    reach[n_reached] = m, n_reached += !(is_blocked[m] | floor_blocks[m]);
                 const ToLight::Term* const term = t.light.data();
-                for (std::size_t i = 0; i < n_reached; ++i) {
-                    const ToLight::Term& l = term[reach[i]];
-                    colour[l.corner] +=
-                        l.weight * light_term(surface, intensity, l.n_dot_l, l.r_dot_l);
+                for (std::size_t m0 = 0; m0 < t.count; m0 += 16) {
+                    // Both arrays hold a whole tile's rays, a multiple of 16: the bytes past
+                    // count are read and masked off.
+                    const __m128i stopped = _mm_or_si128(
+                        _mm_loadu_si128(reinterpret_cast<const __m128i*>(is_blocked + m0)),
+                        _mm_loadu_si128(reinterpret_cast<const __m128i*>(floor_blocks + m0)));
+                    unsigned lit = unsigned(
+                        _mm_movemask_epi8(_mm_cmpeq_epi8(stopped, _mm_setzero_si128())));
+                    if (t.count - m0 < 16) lit &= (1u << (t.count - m0)) - 1;
+                    for (; lit != 0; lit &= lit - 1) {
+                        const ToLight::Term& l = term[m0 + unsigned(std::countr_zero(lit))];
+                        colour[l.corner] +=
+                            l.weight * light_term(surface, intensity, l.n_dot_l, l.r_dot_l);
+                    }
                 }
             }
     }
