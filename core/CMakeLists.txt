@@ -21,7 +21,8 @@ add_library(sphereflake_core STATIC
     nff_export.cpp
     scene_renderer.cpp
     scene.cpp
-    shading.cpp)
+    shading.cpp
+    worker_threads.cpp)
 add_library(sphereflake::core ALIAS sphereflake_core)
 target_include_directories(sphereflake_core PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/sphereflake>)

@@ -10,6 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/shading.h"
+#include "core/worker_threads.h"
 
 namespace sphereflake {
 namespace {
@@ -85,6 +86,7 @@ RenderResult render(const Backend& backend, const View& view, const RenderProgre
     tbb::enumerable_thread_specific<TileTracer> tracers(TileTracer{
         &backend, &camera, light_direction(), &view, &result.image, {}, {}, {}, {}, {}, {}});
 
+    start_worker_threads([&] { tracers.local(); });
     const auto start = std::chrono::steady_clock::now();
     tbb::parallel_for(
         tbb::blocked_range2d<int>(0, view.height, kTileSize, 0, view.width, kTileSize),

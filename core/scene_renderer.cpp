@@ -20,6 +20,7 @@
 #include "core/corner_camera.h"
 #include "core/four_doubles.h"
 #include "core/surface_shading.h"
+#include "core/worker_threads.h"
 
 namespace sphereflake {
 namespace {
@@ -413,6 +414,7 @@ RenderResult render_corners(const Backend& backend, const Scene& scene, const Vi
     tbb::enumerable_thread_specific<CornerTracer> tracers(
         CornerTracer(backend, scene, camera, columns, colours.data()));
 
+    start_worker_threads([&] { tracers.local(); });
     const auto start = std::chrono::steady_clock::now();
     const std::uint64_t start_ticks = __rdtsc();
     const int tile_rows = (rows + kTileSize - 1) / kTileSize,

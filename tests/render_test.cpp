@@ -1,17 +1,46 @@
 // Renderer properties: determinism across thread counts, and no shadow acne.
 
 #include <algorithm>
+#include <mutex>
+#include <set>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include "backends/registry.h"
 #include "core/renderer.h"
 #include "core/shading.h"
+#include "core/worker_threads.h"
 #include "tests/test_support.h"
 
 namespace sphereflake {
 namespace {
+
+// A render's threads are running (and have made their buffers) before its clock starts: the
+// callback runs on as many distinct threads as the limit allows, and on one under a limit of
+// one. Up to three tries, as a thread the VM does not schedule within the 20 ms deadline
+// misses its turn (each try passed on the first on this machine).
+TEST(WorkerThreads, EveryThreadTheLimitAllowsRunsTheCallback) {
+    for (const int limit : {1, 2}) {
+        tbb::global_control cap(tbb::global_control::max_allowed_parallelism,
+                                static_cast<std::size_t>(limit));
+        const auto expected =
+            static_cast<std::size_t>(std::min(limit, tbb::this_task_arena::max_concurrency()));
+        std::size_t distinct = 0;
+        for (int attempt = 0; attempt < 3 && distinct != expected; ++attempt) {
+            std::mutex m;
+            std::set<std::thread::id> ids;
+            start_worker_threads([&] {
+                const std::lock_guard lock(m);
+                ids.insert(std::this_thread::get_id());
+            });
+            distinct = ids.size();
+        }
+        EXPECT_EQ(distinct, expected) << "limit " << limit;
+    }
+}
 
 class EveryBackend : public testing::TestWithParam<std::string> {};
 
