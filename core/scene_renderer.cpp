@@ -424,6 +424,21 @@ RenderResult render_corners(const Backend& backend, const Scene& scene, const Vi
     const std::uint64_t pixels = static_cast<std::uint64_t>(view.width) * view.height,
                         corners = static_cast<std::uint64_t>(rows) * columns;
     std::atomic<std::uint64_t> corners_done{0};
+    // Each pixel the mean of its four corners, in a fixed order: rows [i0, i1), columns
+    // [j0, j1).
+    const auto average = [&](int i0, int i1, int j0, int j1) {
+        const auto at = [&](int r, int c) {
+            return colours[static_cast<std::size_t>(r) * columns + c];
+        };
+        for (int i = i0; i < i1; ++i)
+            for (int j = j0; j < j1; ++j) {
+                const glm::dvec3 c =
+                    (((at(i, j) + at(i, j + 1)) + at(i + 1, j)) + at(i + 1, j + 1)) * 0.25;
+                double* px =
+                    &result.image.mean[(static_cast<std::size_t>(i) * view.width + j) * 3];
+                px[0] = c.x, px[1] = c.y, px[2] = c.z;
+            }
+    };
     tbb::parallel_for(
         tbb::blocked_range2d<int>(0, tile_rows, 0, tile_columns),
         [&](const tbb::blocked_range2d<int>& range) {
@@ -437,22 +452,19 @@ RenderResult render_corners(const Backend& backend, const Scene& scene, const Vi
                     const int r1 = std::min(rows, r0 + kTileSize),
                               c1 = std::min(columns, c0 + kTileSize);
                     tracer.trace(r0, r1, c0, c1);
+                    // The pixels whose four corners are all this tile's, while they are in
+                    // the cache (a pass after the tiles took 1.2% of a level-5 render).
+                    average(r0, r1 - 1, c0, c1 - 1);
                     const std::uint64_t done = corners_done +=
                         static_cast<std::uint64_t>((r1 - r0) * (c1 - c0));
                     if (progress) progress(done * pixels / corners, pixels);
                 }
         });
-    // Each pixel the mean of its four corners, in a fixed order.
+    // The pixels on the tiles' last corner rows and columns, whose corners lie in two or four
+    // tiles: a pass over those rows and those columns of the others.
     tbb::parallel_for(0, view.height, [&](int i) {
-        const auto at = [&](int r, int c) {
-            return colours[static_cast<std::size_t>(r) * columns + c];
-        };
-        for (int j = 0; j < view.width; ++j) {
-            const glm::dvec3 c =
-                (((at(i, j) + at(i, j + 1)) + at(i + 1, j)) + at(i + 1, j + 1)) * 0.25;
-            double* px = &result.image.mean[(static_cast<std::size_t>(i) * view.width + j) * 3];
-            px[0] = c.x, px[1] = c.y, px[2] = c.z;
-        }
+        if ((i + 1) % kTileSize == 0) return average(i, i + 1, 0, view.width);
+        for (int j = kTileSize - 1; j < view.width; j += kTileSize) average(i, i + 1, j, j + 1);
     });
     RenderStats& stats = result.stats;
     stats.render_seconds =
