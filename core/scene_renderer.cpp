@@ -272,11 +272,11 @@ struct CornerTracer {
                                     path.corner};
                 o.count += n_dot_l[q][lane] > 0;
             }
-            // Written whether or not the hit reflects, as the shadow rays are: a floor hit
-            // (which does not) and a sphere hit (which does) alternate along silhouettes.
+            // A branch that goes one way for every hit of a surface in a generation (the
+            // floor's and the spheres' are two copies of this code).
+            if (!(s.ks > 0 && deeper)) return;
             next[n_next] = Ray{from.origin, r, from.tnear, from.tfar, from.ignore_sphere};
-            next_path[n_next] = {path.corner, path.weight * s.ks};
-            n_next += (s.ks > 0) & deeper;
+            next_path[n_next++] = {path.corner, path.weight * s.ks};
         };
         for (std::size_t i = 0; i < n; ++i) {
             const std::size_t k = sorted ? sorted[i] : i;

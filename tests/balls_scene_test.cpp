@@ -100,6 +100,18 @@ TEST(BallsScene, TheGeneralLightLoopGivesTheUnrolledOnesPicture) {
     }
 }
 
+// A tile's inner pixels are summed when it is traced, those on the tiles' last rows and
+// columns after every tile (32 corners a side, so pixel rows and columns 31, 63, ...). Every
+// pixel is lit or the sky, never black, so a pixel neither pass wrote would be all zeros.
+TEST(BallsScene, EveryPixelIsWrittenOnEitherSideOfTheTilesBorders) {
+    const View view{97, 70, 1};
+    const Image image = render_balls("flake-wide", 3, view).image;
+    ASSERT_EQ(image.mean.size(), std::size_t{97} * 70 * 3);
+    for (std::size_t p = 0; p < image.mean.size(); p += 3)
+        EXPECT_GT(image.mean[p] + image.mean[p + 1] + image.mean[p + 2], 0.0)
+            << "pixel " << p / 3 % 97 << ", " << p / 3 / 97;
+}
+
 // SPD-BALLS.md's table for SF 4 (level 5) at 512 x 512, and its "within about 10%".
 TEST(BallsScene, CountsRaysAsSpdsTableDoes) {
     const RenderResult r = render_balls("flake-wide", 5, View{512, 512, 1});
@@ -116,8 +128,8 @@ TEST(BallsScene, CountsRaysAsSpdsTableDoes) {
 
 // Every phase of a render takes time, and together they are the tiles' threads' time: no more
 // than the threads' share of the render (1% over for the counter's rate, which is measured
-// against the clock over the render itself), and most of it (the rest is the pixels' sums and
-// the pool starting). The 2005 tracer has no phases.
+// against the clock over the render itself), and most of it (the rest is the sums of the
+// pixels on the tiles' borders). The 2005 tracer has no phases.
 TEST(BallsScene, PhasesAddUpToTheThreadsTime) {
     const RenderResult r = render_balls("flake-wide", 4, View{128, 128, 1});
     const PhaseSeconds& p = r.stats.phases;
