@@ -310,30 +310,38 @@ struct CornerTracer {
     /// which is as coherent. A corner has one hit per generation, so the order in which its
     /// colour adds up is unchanged.
     ///
-    /// A radix sort of two 8-bit passes on the ids' top 16 bits (of the generation's largest
-    /// id): pre-order ids number a subtree's spheres together, so spheres that share a key
-    /// are neighbours. std::sort of the full keys cost 6% of a level-5 render.
+    /// A radix sort of two passes on the ids' top 16 bits (of the generation's largest id; all
+    /// of them where it has fewer): pre-order ids number a subtree's spheres together, so
+    /// spheres that share a key are neighbours. std::sort of the full keys cost 6% of a
+    /// level-5 render.
     const std::uint16_t* sort_by_sphere(std::size_t n) {
         const Hit* const hit_of = hits.data();
         SphereId largest = 0;
         for (std::size_t k = 0; k < n; ++k)
             if (hit_of[k].hit()) largest = std::max(largest, hit_of[k].sphere);
-        const int width = std::bit_width(largest);
-        const int shift = width > 16 ? width - 16 : 0;
+        // The key's bits, split between the two passes: a level-5 flake's 13 take 128 and
+        // 64 buckets, where two passes of 256 each cost more than their n (about 160) hits.
+        const int width = std::max(1, static_cast<int>(std::bit_width(largest)));
+        const int shift = width > 16 ? width - 16 : 0, bits = width - shift;
+        const int low_bits = (bits + 1) / 2;
+        const unsigned low_buckets = 1u << low_bits, high_buckets = 1u << (bits - low_bits);
+        const unsigned low_mask = low_buckets - 1;
+        const auto miss = std::uint16_t((1u << bits) - 1);  // after every sphere's
         std::uint16_t key[kTileCorners];
-        std::uint32_t low[256] = {}, high[256] = {};
+        std::uint32_t low[256], high[256];
+        std::fill_n(low, low_buckets, 0u), std::fill_n(high, high_buckets, 0u);
         for (std::size_t k = 0; k < n; ++k) {
-            key[k] = hit_of[k].hit() ? std::uint16_t(hit_of[k].sphere >> shift) : 0xffff;
-            ++low[key[k] & 0xff], ++high[key[k] >> 8];
+            key[k] = hit_of[k].hit() ? std::uint16_t(hit_of[k].sphere >> shift) : miss;
+            ++low[key[k] & low_mask], ++high[key[k] >> low_bits];
         }
-        std::exclusive_scan(low, low + 256, low, 0u);
-        std::exclusive_scan(high, high + 256, high, 0u);
+        std::exclusive_scan(low, low + low_buckets, low, 0u);
+        std::exclusive_scan(high, high + high_buckets, high, 0u);
         std::uint16_t by_low[kTileCorners];
-        for (std::size_t k = 0; k < n; ++k) by_low[low[key[k] & 0xff]++] = std::uint16_t(k);
+        for (std::size_t k = 0; k < n; ++k) by_low[low[key[k] & low_mask]++] = std::uint16_t(k);
         std::uint16_t* const sorted = order.data();
         for (std::size_t i = 0; i < n; ++i) {
             const std::uint16_t k = by_low[i];
-            sorted[high[key[k] >> 8]++] = k;
+            sorted[high[key[k] >> low_bits]++] = k;
         }
         return sorted;
     }
