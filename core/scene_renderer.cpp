@@ -283,6 +283,11 @@ struct CornerTracer {
             const Ray& ray = in[k];
             const Hit& hit = hit_of[k];
             const PathRay& path = path_of[k];
+            if (hit.hit() && (!has_floor || above_floor(ray, hit.t, floor))) {
+                ++shaded;
+                shade_hit(std::false_type{}, ray, hit, path, hit.t);
+                continue;
+            }
             const double t_floor = has_floor ? floor_t(ray, floor) : kInfinity;
             const bool on_floor = t_floor < hit.t;
             if (!on_floor && !hit.hit()) {

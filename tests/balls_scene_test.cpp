@@ -11,6 +11,8 @@
 
 #include "backends/registry.h"
 #include "core/scene_renderer.h"
+#include "core/seeded_random.h"
+#include "core/surface_shading.h"
 #include "tests/test_support.h"
 
 namespace sphereflake {
@@ -110,6 +112,37 @@ TEST(BallsScene, EveryPixelIsWrittenOnEitherSideOfTheTilesBorders) {
     for (std::size_t p = 0; p < image.mean.size(); p += 3)
         EXPECT_GT(image.mean[p] + image.mean[p + 1] + image.mean[p + 2], 0.0)
             << "pixel " << p / 3 % 97 << ", " << p / 3 / 97;
+}
+
+// The shading loop skips the floor's test for a sphere hit that above_floor() puts above the
+// floor: it may only do so where that test would not have put the floor first. Rays that
+// cross the floor's plane, from origins at the balls scene's scale and far beyond it, with
+// points a few units in the last place either side of the computed crossing, and from 1e-15
+// to 1e-3 of t before it.
+TEST(BallsScene, TheFloorTestIsSkippedOnlyWhereTheFloorIsNotFirst) {
+    SeededRandom random(20261222);
+    const Floor floor{-0.5, 1e12, scene_balls().sphere_surface};  // no edge within reach
+    std::size_t skipped = 0;
+    for (int i = 0; i < 100'000; ++i) {
+        const double scale = std::pow(10.0, random.uniform(-1, 4));
+        const glm::dvec3 origin(random.uniform(-scale, scale), random.uniform(-scale, scale),
+                                floor.height + scale * random.uniform(1e-3, 1));
+        glm::dvec3 d = random.unit_vector();
+        if (d.z > -1e-3) d.z = -1e-3 - std::abs(d.z);
+        const Ray ray{origin, normalize(d)};
+        const double t_floor = floor_t(ray, floor);
+        ASSERT_LT(t_floor, kInfinity);
+        double t = t_floor;
+        const int ulps = static_cast<int>(random.below(17)) - 8;
+        for (int u = 0; u < std::abs(ulps); ++u)
+            t = std::nextafter(t, ulps < 0 ? 0.0 : kInfinity);
+        if (i % 2) t -= t * std::pow(10.0, random.uniform(-15, -3));
+        if (above_floor(ray, t, floor)) {
+            ++skipped;
+            EXPECT_GE(t_floor, t) << "origin z " << origin.z << ", " << ulps << " ulps";
+        }
+    }
+    EXPECT_GT(skipped, 30'000u);  // the skip is taken for many of them
 }
 
 // SPD-BALLS.md's table for SF 4 (level 5) at 512 x 512, and its "within about 10%".
