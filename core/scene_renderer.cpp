@@ -230,9 +230,12 @@ struct CornerTracer {
         // A hit at distance t along `ray`, on the floor or on a sphere: compiled once for each,
         // so that the choice is a branch (which goes the same way for runs of hits: a later
         // generation's floor hits come last, sort_by_sphere()) and a sphere's point does not
-        // wait for the floor's division (the renderer 2% faster: docs/experiments.md).
+        // wait for the floor's division (the renderer 2% faster: docs/experiments.md). Called
+        // once for each: with two calls for the sphere GCC made it a function, 4% slower, and
+        // the C++11 spelling of always_inline at a lambda is not the function's.
         const auto shade_hit = [&](auto floor_tag, const Ray& ray, const Hit& hit,
-                                   const PathRay& path, double t) [[gnu::always_inline]] {
+                                   const PathRay& path, double t)
+            __attribute__((always_inline)) {
             constexpr bool on_floor = decltype(floor_tag)::value;
             const Surface& s = surface[on_floor];
             const glm::dvec3 nrm = on_floor ? glm::dvec3(0, 0, 1) : hit.normal;
@@ -283,16 +286,16 @@ struct CornerTracer {
             const Ray& ray = in[k];
             const Hit& hit = hit_of[k];
             const PathRay& path = path_of[k];
-            if (hit.hit() && (!has_floor || above_floor(ray, hit.t, floor))) {
-                ++shaded;
-                shade_hit(std::false_type{}, ray, hit, path, hit.t);
-                continue;
-            }
-            const double t_floor = has_floor ? floor_t(ray, floor) : kInfinity;
-            const bool on_floor = t_floor < hit.t;
-            if (!on_floor && !hit.hit()) {
-                colour[path.corner] += path.weight * background;
-                continue;
+            // The floor's test only where the sphere's hit could lie beyond it.
+            bool on_floor = false;
+            double t_floor = kInfinity;
+            if (!hit.hit() || (has_floor && !above_floor(ray, hit.t, floor))) {
+                t_floor = has_floor ? floor_t(ray, floor) : kInfinity;
+                on_floor = t_floor < hit.t;
+                if (!on_floor && !hit.hit()) {
+                    colour[path.corner] += path.weight * background;
+                    continue;
+                }
             }
             ++shaded;
             if (on_floor)
