@@ -25,10 +25,11 @@
 namespace sphereflake {
 namespace {
 
-// 32 x 32 corners: a first batch of 1,024 eye rays, as the 2005 tracer's tiles hold 1,024
-// samples. Measured against 16 x 16 (level 7, 1024^2, 3 runs each): flake-wide 0.50 ->
-// 0.454 s, embree-spheres 0.758 -> 0.726 s (docs/experiments.md).
-constexpr int kTileSize = 32;
+// 48 x 48 corners: a first batch of 2,304 eye rays. 32 x 32 was faster than 16 x 16 (level
+// 7, 1024^2: flake-wide 0.50 -> 0.454 s, embree-spheres 0.758 -> 0.726 s); against 32, tiles
+// of 40, 48 and 64 make flake-wide's level-5 render about 1% faster and Embree's not
+// (docs/experiments.md, 2026-12-22, session 24), and 48 keeps 484 tiles for a 1024^2 picture.
+constexpr int kTileSize = 48;
 /// Eye rays are laid out 4 x 4 corners at a time, so that a group of 16 rays (one packet
 /// with AVX-512) holds neighbouring corners, and so do their reflections. Measured against
 /// row order (BM_Render, balls, levels 5 and 7): every backend 1-8% faster, the project's

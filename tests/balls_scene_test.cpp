@@ -103,7 +103,7 @@ TEST(BallsScene, TheGeneralLightLoopGivesTheUnrolledOnesPicture) {
 }
 
 // A tile's inner pixels are summed when it is traced, those on the tiles' last rows and
-// columns after every tile (32 corners a side, so pixel rows and columns 31, 63, ...). Every
+// columns after every tile (48 corners a side, so pixel rows and columns 47, 95, ...). Every
 // pixel is lit or the sky, never black, so a pixel neither pass wrote would be all zeros.
 TEST(BallsScene, EveryPixelIsWrittenOnEitherSideOfTheTilesBorders) {
     const View view{97, 70, 1};
