@@ -27,15 +27,12 @@ void CornerCamera::corner_rays(int i, int j, int count, Ray* out) const {
     const FourDoubles columns{double(j), double(j + 1), double(j + 2), double(j + 3)};
     const FourDoubles x = (columns - half_width_) * pitch_;
     const double y = (half_height_ - i) * pitch_;
-    const FourDoubles dx = forward_.x + right_.x * x + up_.x * y,
-                      dy = forward_.y + right_.y * x + up_.y * y,
-                      dz = forward_.z + right_.z * x + up_.z * y;
-    FourDoubles length = dx * dx + dy * dy + dz * dz;
-    take_sqrt(length);
-    const FourDoubles inv = 1.0 / length;
-    const FourDoubles ux = dx * inv, uy = dy * inv, uz = dz * inv;
+    FourDoubles dx = forward_.x + right_.x * x + up_.x * y,
+                dy = forward_.y + right_.y * x + up_.y * y,
+                dz = forward_.z + right_.z * x + up_.z * y, length;
+    normalize_lanes(dx, dy, dz, length);
     for (int lane = 0; lane < count; ++lane)
-        out[lane] = Ray{eye_, {ux[lane], uy[lane], uz[lane]}, hither_};
+        out[lane] = Ray{eye_, {dx[lane], dy[lane], dz[lane]}, hither_};
 }
 
 }  // namespace sphereflake

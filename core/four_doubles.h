@@ -26,4 +26,15 @@ using FourDoubles = double __attribute__((vector_size(32)));
 #endif
 }
 
+/// Four vectors (a coordinate to a value, a vector to a lane) made unit length in place, each
+/// as core/exact_math.h's normalize() makes one: v * (1 / sqrt(v . v)). `length` takes each
+/// one's sqrt(v . v).
+[[gnu::always_inline]] inline void normalize_lanes(FourDoubles& x, FourDoubles& y,
+                                                   FourDoubles& z, FourDoubles& length) {
+    length = x * x + y * y + z * z;
+    take_sqrt(length);
+    const FourDoubles inverse = 1.0 / length;
+    x *= inverse, y *= inverse, z *= inverse;
+}
+
 }  // namespace sphereflake

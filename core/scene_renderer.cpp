@@ -254,11 +254,8 @@ struct CornerTracer {
                 r_dot_l[kQuads];
             for (std::size_t q = 0; q < n_quads; ++q) {
                 const LightQuad& four = quads[q];
-                const FourDoubles tx = four.x - p.x, ty = four.y - p.y, tz = four.z - p.z;
-                distance[q] = tx * tx + ty * ty + tz * tz;
-                take_sqrt(distance[q]);
-                const FourDoubles inv = 1.0 / distance[q];
-                lx[q] = tx * inv, ly[q] = ty * inv, lz[q] = tz * inv;
+                lx[q] = four.x - p.x, ly[q] = four.y - p.y, lz[q] = four.z - p.z;
+                normalize_lanes(lx[q], ly[q], lz[q], distance[q]);
                 n_dot_l[q] = nrm.x * lx[q] + nrm.y * ly[q] + nrm.z * lz[q];
                 r_dot_l[q] = r.x * lx[q] + r.y * ly[q] + r.z * lz[q];
             }
