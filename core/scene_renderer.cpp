@@ -284,7 +284,8 @@ struct CornerTracer {
             const Ray& ray = in[k];
             const Hit& hit = hit_of[k];
             const PathRay& path = path_of[k];
-            // The floor's test only where the sphere's hit could lie beyond it.
+            // The floor's test only where the floor could come before the sphere's hit, or
+            // there is no hit.
             bool on_floor = false;
             double t_floor = kInfinity;
             if (!hit.hit() || (has_floor && !above_floor(ray, hit.t, floor))) {
