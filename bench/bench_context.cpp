@@ -34,11 +34,13 @@ std::string isa_or_own(const std::string& spec, const Backend& backend) {
                                         : "no run-time choice (compiled for the build's flags)";
 }
 
-/// "NAME, model N" from the first CPU of /proc/cpuinfo (what lscpu shows as Model name and
-/// Model): machines differ, and every figure is quoted beside the CPU it was measured on.
+/// "NAME, family F, model M" from the first CPU of /proc/cpuinfo (what lscpu shows as Model
+/// name, CPU family and Model): machines differ, and every figure is quoted beside the CPU it
+/// was measured on. The family is there because a virtual machine's name can be as vague as
+/// "AMD EPYC", and model 2 of family 26 (Zen 5) is not model 2 of family 23.
 std::string cpu_model() {
     std::ifstream cpuinfo("/proc/cpuinfo");
-    std::string line, name, model;
+    std::string line, name, family, model;
     const auto value = [&] {
         const std::size_t start = line.find_first_not_of(" \t", line.find(':') + 1);
         return start == std::string::npos ? std::string() : line.substr(start);
@@ -47,10 +49,13 @@ std::string cpu_model() {
            line.find(':') != std::string::npos) {
         if (line.rfind("model name", 0) == 0)
             name = value();
+        else if (line.rfind("cpu family", 0) == 0)
+            family = value();
         else if (line.rfind("model\t", 0) == 0)
             model = value();
     }
     if (name.empty()) return "unknown";
+    if (!family.empty()) name += ", family " + family;
     return model.empty() ? name : name + ", model " + model;
 }
 

@@ -372,8 +372,9 @@ SUMMARY_LEVELS = (6, 8, 9)
 
 
 def cpu_model_text(context):
-    """' (CPU: NAME, model N)' from the run's `cpu_model` (lscpu's model name and number, as
-    sphereflake_bench reads them from /proc/cpuinfo), or nothing for runs made before it."""
+    """' (CPU: NAME, family F, model M)' from the run's `cpu_model` (lscpu's model name, family
+    and number, as sphereflake_bench reads them from /proc/cpuinfo), or nothing for runs made
+    before it."""
     model = context.get("cpu_model")
     return f" (CPU: {model})" if model else ""
 

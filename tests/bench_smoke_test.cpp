@@ -71,6 +71,10 @@ TEST(BenchSmoke, EveryBackendAppearsWithItsCounters) {
           "embree_version", "workers_all", "cpu_model"})
         EXPECT_FALSE(context.value(key, "").empty()) << key;
     EXPECT_NE(context.value("cpu_model", ""), "unknown");  // Linux has /proc/cpuinfo
+#if defined(__x86_64__)
+    // x86's /proc/cpuinfo has a family, and a model number means nothing without it.
+    EXPECT_NE(context.value("cpu_model", "").find(", family "), std::string::npos);
+#endif
     EXPECT_EQ(context["image_side"], "32");
     EXPECT_EQ(context["rays_primary"], "4096");
     EXPECT_EQ(context["rays_random"], "1024");
