@@ -16,6 +16,7 @@
 #include "cli/json_identity.h"
 #include "cli/progress.h"
 #include "cli/render_job.h"
+#include "cli/render_json.h"
 #include "core/atomic_file.h"
 #include "core/cost_image.h"
 #include "core/cost_map.h"
@@ -165,13 +166,15 @@ nlohmann::ordered_json table_json(const CompareOptions& o, int threads,
                                       {"fail_percent", o.tolerance.fail_percent},
                                       {"reference", rows.front().backend},
                                       {"backends", nlohmann::json::array()}});
-    for (const Row& r : rows)
-        out["backends"].push_back({
-            {"backend", r.backend},
-            {"isa", r.isa},
-            {"build_seconds", r.build.build_seconds},
-            {"render_seconds", r.render.render_seconds},
-            {"mrays_per_second", r.render.mrays_per_second()},
+    const bool corner_rays = find_scene(o.render.scene)->corner_rays;
+    for (const Row& r : rows) {
+        nlohmann::ordered_json entry = {{"backend", r.backend},
+                                        {"isa", r.isa},
+                                        {"build_seconds", r.build.build_seconds},
+                                        {"render_seconds", r.render.render_seconds},
+                                        {"mrays_per_second", r.render.mrays_per_second()}};
+        add_rays_and_phases(entry, r.render, corner_rays);
+        entry.update(nlohmann::ordered_json{
             {"memory_bytes", r.build.memory_bytes},
             {"bytes_per_sphere", double(r.build.memory_bytes) / double(r.build.sphere_count)},
             {"differing_pixels", r.difference.differing},
@@ -189,6 +192,8 @@ nlohmann::ordered_json table_json(const CompareOptions& o, int threads,
             {"result", verdict_name(r.verdict)},
             {"within", r.verdict != Verdict::kFail},
         });
+        out["backends"].push_back(std::move(entry));
+    }
     return out;
 }
 

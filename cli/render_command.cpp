@@ -13,6 +13,7 @@
 #include "cli/json_identity.h"
 #include "cli/progress.h"
 #include "cli/render_job.h"
+#include "cli/render_json.h"
 #include "core/atomic_file.h"
 #include "core/cost_image.h"
 #include "core/cost_map.h"
@@ -24,31 +25,6 @@
 
 namespace sphereflake::cli {
 namespace {
-
-/// The rays by kind, as SPD's table counts them, in total and per depth (the eye ray is
-/// depth 1).
-nlohmann::ordered_json rays_json(const RayCounts& c) {
-    nlohmann::ordered_json depths = nlohmann::ordered_json::array();
-    for (std::size_t d = 1; d < c.traced.size() && c.traced[d] > 0; ++d)
-        depths.push_back({{"depth", d},
-                          {"rays", c.traced[d]},
-                          {"hits", c.hits[d]},
-                          {"shadow", c.shadow[d]}});
-    return {{"eye", c.eye()},
-            {"eye_hits", c.eye_hits()},
-            {"reflected", c.reflected()},
-            {"shadow", c.shadow_total()},
-            {"by_depth", depths}};
-}
-
-/// Where a corner-ray render's time went (PhaseSeconds), in seconds summed over its threads.
-nlohmann::ordered_json phases_json(const PhaseSeconds& p) {
-    return {{"eye", p.eye},
-            {"reflected", p.reflected},
-            {"shadow_from_spheres", p.shadow_from_spheres},
-            {"shadow_from_floor", p.shadow_from_floor},
-            {"renderer", p.renderer}};
-}
 
 /// What --stats says of every render: the run, the scene and the structure.
 nlohmann::ordered_json run_json(const RenderOptions& o, int threads, const BuildStats& build,
@@ -88,9 +64,7 @@ nlohmann::ordered_json stats_json(const RenderOptions& o, int threads, const Bui
     stats["primary_rays"] = render.primary_rays;
     stats["shadow_rays"] = render.shadow_rays;
     stats["rays"] = render.rays();
-    stats["rays_by_kind"] = rays_json(render.counts);
-    if (find_scene(o.scene)->corner_rays)
-        stats["phase_thread_seconds"] = phases_json(render.phases);
+    add_rays_and_phases(stats, render, find_scene(o.scene)->corner_rays);
     stats["mrays_per_second"] = render.mrays_per_second();
     add_memory_and_output(stats, o, build);
     return stats;

@@ -33,6 +33,7 @@ struct TileTracer {
     std::vector<double> shade;
     std::vector<std::size_t> shadow_sample;
     std::vector<std::uint8_t> blocked;
+    std::uint64_t eye_hits = 0;  ///< primary rays that met a sphere, over this thread's tiles
 
     std::uint64_t trace(int row0, int row1, int col0, int col1) {
         const int spp = view->spp;
@@ -51,6 +52,7 @@ struct TileTracer {
         shadow_sample.clear();
         for (std::size_t k = 0; k < primary.size(); ++k) {
             if (!hits[k].hit()) continue;
+            ++eye_hits;
             const double d = diffuse(hits[k], light);
             if (d <= 0.0) continue;
             shade[k] = d;
@@ -84,7 +86,7 @@ RenderResult render(const Backend& backend, const View& view, const RenderProgre
     // One tracer per thread, its buffers reused from tile to tile: fresh ones for every tile
     // cost a page fault per buffer page, measurable next to the walk itself.
     tbb::enumerable_thread_specific<TileTracer> tracers(TileTracer{
-        &backend, &camera, light_direction(), &view, &result.image, {}, {}, {}, {}, {}, {}});
+        &backend, &camera, light_direction(), &view, &result.image, {}, {}, {}, {}, {}, {}, 0});
 
     start_worker_threads([&] { tracers.local(); });
     const auto start = std::chrono::steady_clock::now();
@@ -103,6 +105,11 @@ RenderResult render(const Backend& backend, const View& view, const RenderProgre
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.stats.primary_rays = total * static_cast<std::uint64_t>(view.spp);
     result.stats.shadow_rays = shadow_rays;
+    // SPD's table for this one-generation tracer: eye rays, those that hit, their shadow rays.
+    RayCounts& counts = result.stats.counts;
+    counts.traced[1] = result.stats.primary_rays;
+    for (const TileTracer& tracer : tracers) counts.hits[1] += tracer.eye_hits;
+    counts.shadow[1] = shadow_rays;
     return result;
 }
 

@@ -63,7 +63,7 @@ struct RenderStats {
     std::uint64_t primary_rays = 0;
     std::uint64_t shadow_rays = 0;
     std::uint64_t reflected_rays = 0;
-    RayCounts counts;  ///< by depth (the 2005 tracer fills depth 1 only)
+    RayCounts counts;  ///< by depth (the 2005 tracer has depth 1 only)
 
     std::uint64_t rays() const { return primary_rays + shadow_rays + reflected_rays; }
     double mrays_per_second() const {

@@ -214,6 +214,30 @@ TEST_F(CliTest, EveryJsonCarriesItsSchemaProgramThreadsAndIsa) {
     EXPECT_EQ(table["backends"][1]["isa"], "build");
 }
 
+// compare's JSON says what render --stats says of each render: the rays by kind, the same
+// for every backend of one view, and on the balls scene where the time went.
+TEST_F(CliTest, CompareJsonHasEachRendersRaysAndPhases) {
+    const CliRun balls =
+        run_cli(dir_, {"compare", "--scene", "balls", "--level", "3", "--size", "16",
+                       "--backends", "flake-wide,skiparray", "--json", "b.json"});
+    ASSERT_EQ(balls.exit_code, 0) << balls.err;
+    const auto table = nlohmann::json::parse(read_text(dir_ / "b.json"));
+    ASSERT_EQ(table["backends"].size(), 2u);
+    for (const auto& entry : table["backends"]) {
+        EXPECT_EQ(entry["rays_by_kind"], table["backends"][0]["rays_by_kind"]);
+        EXPECT_EQ(entry["rays_by_kind"]["eye"], 17 * 17);  // the pixel corners
+        EXPECT_GT(entry["phase_thread_seconds"]["eye"].get<double>(), 0.0);
+        EXPECT_GT(entry["phase_thread_seconds"]["renderer"].get<double>(), 0.0);
+    }
+    const CliRun classic =
+        run_cli(dir_, {"compare", "--level", "3", "--size", "16", "--spp", "1", "--backends",
+                       "flake-wide,skiparray", "--json", "c.json"});
+    ASSERT_EQ(classic.exit_code, 0) << classic.err;
+    const auto entry = nlohmann::json::parse(read_text(dir_ / "c.json"))["backends"][1];
+    EXPECT_EQ(entry["rays_by_kind"]["eye"], 16 * 16);
+    EXPECT_FALSE(entry.contains("phase_thread_seconds"));  // the 2005 tracer has no phases
+}
+
 TEST_F(CliTest, QuietPrintsNothing) {
     const CliRun run = run_cli(dir_, {"render", "--level", "2", "--size", "16", "--quiet"});
     EXPECT_EQ(run.exit_code, 0) << run.err;

@@ -106,6 +106,13 @@ TEST_P(EveryBackend, CountsRaysAndBuildStats) {
     EXPECT_EQ(result.stats.primary_rays, 64u * 48u * 16u);
     EXPECT_GT(result.stats.shadow_rays, 0u);
     EXPECT_LT(result.stats.shadow_rays, result.stats.primary_rays);
+    // SPD's table of the same render: one generation, whose counts are the totals above.
+    const RayCounts& counts = result.stats.counts;
+    EXPECT_EQ(counts.eye(), result.stats.primary_rays);
+    EXPECT_EQ(counts.shadow_total(), result.stats.shadow_rays);
+    EXPECT_EQ(counts.reflected(), 0u);
+    EXPECT_GE(counts.eye_hits(), counts.shadow_total());  // a lit hit has one shadow ray
+    EXPECT_LT(counts.eye_hits(), counts.eye());           // some rays see the background
 }
 
 std::vector<std::string> all_keys() {

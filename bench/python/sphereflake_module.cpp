@@ -214,6 +214,14 @@ py::tuple render_to_arrays(const PyBackend& backend, const std::string& scene_na
     stats["rays"] = r.rays(), stats["primary_rays"] = r.primary_rays;
     stats["shadow_rays"] = r.shadow_rays, stats["reflected_rays"] = r.reflected_rays;
     stats["mrays_per_second"] = r.mrays_per_second();
+    if (scene.corner_rays) {  // the keys of render --stats' phase_thread_seconds
+        py::dict phases;
+        phases["eye"] = r.phases.eye, phases["reflected"] = r.phases.reflected;
+        phases["shadow_from_spheres"] = r.phases.shadow_from_spheres;
+        phases["shadow_from_floor"] = r.phases.shadow_from_floor;
+        phases["renderer"] = r.phases.renderer;
+        stats["phase_thread_seconds"] = phases;
+    }
     return py::make_tuple(pixels, stats);
 }
 

@@ -61,12 +61,21 @@ class ModuleTest(unittest.TestCase):
                                          height=16)
         self.assertEqual(grey.shape, (16, 24))
         self.assertGreater(stats["render_seconds"], 0)
-        same, _ = sphereflake.render(sphereflake.Backend("skiparray", 3), width=24, height=16)
+        same, same_stats = sphereflake.render(sphereflake.Backend("skiparray", 3), width=24,
+                                              height=16)
         np.testing.assert_array_equal(grey, same)
         colour, stats = sphereflake.render(sphereflake.Backend("flake-wide", 3, "balls"),
                                            "balls", width=24, height=16, spp=1)
         self.assertEqual(colour.shape, (16, 24, 3))
         self.assertEqual(stats["primary_rays"], 25 * 17)  # the pixel corners
+        # Where the time went, with render --stats' keys: the eye rays' batches and the
+        # renderer's own work took some.
+        phases = stats["phase_thread_seconds"]
+        self.assertEqual(list(phases), ["eye", "reflected", "shadow_from_spheres",
+                                        "shadow_from_floor", "renderer"])
+        self.assertGreater(phases["eye"], 0)
+        self.assertGreater(phases["renderer"], 0)
+        self.assertNotIn("phase_thread_seconds", same_stats)  # the 2005 tracer has none
 
     def test_bad_input_says_what_was_wrong(self):
         for args, words in ((("no-such", 3), "unknown backend"),
