@@ -438,6 +438,12 @@ def layouts_snippets(report):
         return low if low == high else f"{low} to {high}"
 
     levels = (6, 8, 9)
+    # The skip array walks packets of one register's rays and counts a node once for each:
+    # its nodes per ray grow with the register's width.
+    skip_isa = report.get("context", {}).get("isa:skiparray", "")
+    skip_lanes = {"sse2": 4, "avx2": 8, "avx512": 16}.get(skip_isa)
+    packets_of = (f"{skip_lanes} rays, one {skip_isa} register" if skip_lanes
+                  else "one register's rays")
 
     def ratio(level):
         mine = traces.get(("flake-wide", level, "reflect", w))
@@ -454,9 +460,11 @@ def layouts_snippets(report):
                  "a random one at levels 6 to 9"),
         "reflect": (f"`flake-wide` traces them at {', '.join(ratio(l) for l in levels)} the "
                     f"rate of the faster Embree backend on {plural(w, 'thread')} at levels 6, "
-                    "8 and 9; the skip array, which has no order, tests every node on a "
-                    f"reflected ray's path ({per_ray('skiparray', 'nodes_per_ray', 'reflect')} "
-                    "nodes per ray), where the 9-ary walk visits its nearest families first "
+                    "8 and 9; the skip array, which has no order, tests every node on the "
+                    f"path of a packet of {packets_of} "
+                    f"({per_ray('skiparray', 'nodes_per_ray', 'reflect')} nodes per ray, each "
+                    "ray of the packet counted), where the 9-ary walk visits its nearest "
+                    "families first "
                     "and drops the rest once a hit is nearer "
                     f"({per_ray('flake-wide', 'nodes_per_ray', 'reflect')} families, "
                     f"{per_ray('flake-wide', 'bound_tests_per_ray', 'reflect')} bound and "
