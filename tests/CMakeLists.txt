@@ -84,10 +84,15 @@ set_tests_properties(Readme.TwoCommitComparisonRunsAsWritten PROPERTIES SKIP_RET
 add_test(NAME Report.PlainBenchJsonIsReportedOrRefused
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report_plain_json.sh
         ${PROJECT_SOURCE_DIR} $<TARGET_FILE:sphereflake_bench>)
-# An installed package and a separate project built against it (tests/consumer).
+# An installed package and a separate project built against it (tests/consumer). A sanitized
+# build installs sanitized libraries, which the consumer must link with the same runtime.
+set(consumer_link_flags "")
+if(SPHEREFLAKE_SANITIZE)
+    set(consumer_link_flags "-fsanitize=address,undefined")
+endif()
 add_test(NAME Install.AConsumerProjectBuildsAgainstThePackage
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/install_consumer.sh
-        ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+        ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} "${consumer_link_flags}")
 # Every fenced shell command of README.md and docs/ runs as written, at small sizes.
 add_test(NAME Docs.EveryFencedCommandRunsAsWritten
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/doc_commands.py
@@ -112,4 +117,23 @@ if(SPHEREFLAKE_BUILD_PYTHON)
             ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/docs/python_sweep.py)
     set_tests_properties(Python.ModuleTracesRendersAndRefuses Python.TheSweepExampleRuns
         PROPERTIES ENVIRONMENT PYTHONPATH=${PROJECT_BINARY_DIR}/python)
+endif()
+
+# Under tools/sanitize the module is sanitized but the interpreter is not: AddressSanitizer's
+# runtime must then be loaded first, with the C++ library whose exceptions it intercepts
+# (else its __cxa_throw has nothing to call), and the interpreter's own never-freed memory is
+# not a leak of ours. The tests that import the module get both; the rest keep leak detection.
+if(SPHEREFLAKE_SANITIZE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+        OUTPUT_VARIABLE asan_library OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so.6
+        OUTPUT_VARIABLE cxx_library OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(asan_runtime "${asan_library}:${cxx_library}")
+    set(python_tests Docs.EveryFencedCommandRunsAsWritten)
+    if(SPHEREFLAKE_BUILD_PYTHON)
+        list(APPEND python_tests Python.ModuleTracesRendersAndRefuses
+            Python.TheSweepExampleRuns)
+    endif()
+    set_property(TEST ${python_tests} APPEND PROPERTY ENVIRONMENT
+        LD_PRELOAD=${asan_runtime} ASAN_OPTIONS=detect_leaks=0:exitcode=99)
 endif()

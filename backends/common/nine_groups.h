@@ -33,6 +33,9 @@ struct NineWalk {
 
     template <bool AnyHit, bool Count, typename Result>
     void groups(std::span<const Ray> rays, Result&& result, TraversalCounts* counts) const {
+        // No rays, nothing to read: backend_has_cost() asks an unbuilt backend (level 0, no
+        // depths) whether it counts, with an empty batch.
+        if (rays.empty()) return;
         const float near_sq = packet_near_sq<AnyHit>(s.depths[std::size_t(s.level - 1)].radius);
         const Source root(s);
         for (std::size_t k0 = 0; k0 < rays.size(); k0 += W) {
