@@ -88,7 +88,7 @@ add_test(NAME Report.PlainBenchJsonIsReportedOrRefused
 # build installs sanitized libraries, which the consumer must link with the same runtime.
 set(consumer_link_flags "")
 if(SPHEREFLAKE_SANITIZE)
-    set(consumer_link_flags "-fsanitize=address,undefined")
+    list(JOIN sanitize_flags " " consumer_link_flags)  # the top level's, as one argument
 endif()
 add_test(NAME Install.AConsumerProjectBuildsAgainstThePackage
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/install_consumer.sh
